@@ -1,0 +1,35 @@
+// calib.toml: the result of `vlp calibrate`, read by `vlp locate`.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "vlp/geometry/receiver_parameters.h"
+
+namespace vlp::calib {
+
+struct EmitterPosition {
+  std::string id;  // matches the `emitter` column of impact CSVs
+  double xyz_mm[3];
+  double sigma_mm[3] = {0, 0, 0};  // 1-sigma from the calibration (0 = not estimated)
+};
+
+struct Calibration {
+  geometry::ReceiverIntrinsics<double> intrinsics{8.0, 0.0, 0.0, 0.0, 0.0};
+  geometry::Misalignment<double> misalignment{0.0, 0.0, 0.0};
+  std::vector<EmitterPosition> emitters;
+  double plane_z_mm = 0.0;         // lens height of the receiver's motion plane
+  double impact_sigma_mm = 0.002;  // impact-point noise used for fix covariances
+  // 1-sigma of the receiver parameters, in file units (mm, 1/mm^2, deg), 0 = fixed.
+  double sigma_f_mm = 0, sigma_cx_mm = 0, sigma_cy_mm = 0, sigma_k1 = 0, sigma_k2 = 0;
+  double sigma_alpha_deg = 0, sigma_beta_deg = 0, sigma_gamma_deg = 0;
+  double reprojection_rms_um = 0;
+  std::vector<std::string> warnings;
+
+  const EmitterPosition* FindEmitter(const std::string& id) const;
+};
+
+Calibration ReadCalibration(const std::string& path);
+void WriteCalibration(const std::string& path, const Calibration& calibration);
+
+}  // namespace vlp::calib

@@ -1,0 +1,49 @@
+// Positioning from impact points of emitters at calibrated positions: the
+// method is chosen by the number of emitters (see docs/geometry.md):
+//   1 emitter: x, y (yaw and lens height known), closed form + refinement
+//   2 emitters: x, y, yaw (height known) or x, y, z, yaw (height computed)
+//   >= 3 emitters: full pose x, y, z, yaw, roll, pitch
+// Closed-form initial guess from the body-frame rays, then ceres::TinySolver.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+#include "vlp/locate/pose_residual.h"
+
+namespace vlp::locate {
+
+enum class HeightMode { kKnown, kComputed };
+
+struct LocateOptions {
+  HeightMode height_mode = HeightMode::kKnown;
+  double height_mm = 0.0;  // lens z when height_mode == kKnown (and for 1-emitter fixes)
+  bool yaw_known = false;  // required for 1-emitter fixes
+  double yaw_rad = 0.0;
+};
+
+struct Fix {
+  bool ok = false;
+  std::string error;           // why there is no fix (ok == false)
+  geometry::Pose<double> pose{0, 0, 0, 0, 0, 0};
+  int emitters_used = 0;
+  int free_parameters = 0;
+  double residual_um = 0.0;    // RMS reprojection residual
+  // Covariance of (x, y, z, yaw, roll, pitch) in mm and rad, zero rows for
+  // parameters that were held fixed; sigma from ReceiverModel::impact_sigma_mm.
+  Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Zero();
+};
+
+Fix LocateOneEmitter(const ReceiverModel& model, EmitterObservation observation, double height_mm,
+                     double yaw_rad);
+Fix LocateTwoEmitters(const ReceiverModel& model, EmitterObservation a, EmitterObservation b,
+                      const LocateOptions& options);
+Fix LocateFullPose(const ReceiverModel& model, std::vector<EmitterObservation> observations);
+
+// Dispatches on the number of observations.
+Fix Locate(const ReceiverModel& model, const std::vector<EmitterObservation>& observations,
+           const LocateOptions& options);
+
+}  // namespace vlp::locate

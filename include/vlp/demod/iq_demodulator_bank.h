@@ -1,0 +1,150 @@
+// FDMA IQ demodulator bank, integrate-and-dump: K emitters x 4 channels.
+//
+// Per emitter the complex sum Z = sum_t x[t] e^{-j w t} over each window of N
+// samples is accumulated chunk by chunk. Within a chunk (<= kChunkFrames
+// samples, never crossing a window end) x is mixed with a reference table
+// that starts at phase 0: Zc = sum x[t0+u] e^{-j w u}. The chunk's result is
+// then rotated by the exact NCO phase of its first sample, e^{-j w t0}, and
+// added: so the per-sample work is two 16x16 MACs per channel and emitter,
+// and the phase stays exact (32-bit accumulator) across any window length.
+//
+// Formats (docs/fixed-point.md):
+//   samples  int16;  reference tables Q15 (peak 32767);  chunk sums int64
+//   (< 2^38);  rotation phasors Q30;  window sums int64, |I|,|Q| <= 2^15 *
+//   32767 * 2^20 < 2^50 for N <= 2^20 — 13 bits of headroom.
+#pragma once
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "vlp/demod/amplitude.h"
+#include "vlp/demod/bank_config.h"
+#include "vlp/demod/channel_stats.h"
+#include "vlp/demod/mix_kernel.h"
+#include "vlp/demod/window_clock.h"
+#include "vlp/demod/window_result.h"
+#include "vlp/fixed/fixed_math.h"
+#include "vlp/nco/nco.h"
+#include "vlp/ring/adc_frame.h"
+
+namespace vlp::demod {
+
+class IqDemodulatorBank {
+ public:
+  static constexpr uint32_t kChunkFrames = 256;
+  static constexpr uint32_t kReferenceScale = 32767;  // Q15 peak of the tables
+
+  IqDemodulatorBank() = default;
+  // config must pass Validate(); it is copied.
+  explicit IqDemodulatorBank(const BankConfig& config) { Configure(config); }
+
+  void Configure(const BankConfig& config) {
+    config_ = config;
+    clock_ = WindowClock(config.window_samples);
+    for (size_t k = 0; k < config_.num_emitters; ++k) {
+      nco::Nco nco(config_.emitter[k].frequency_word);
+      for (uint32_t u = 0; u < kChunkFrames; ++u) {
+        const nco::CosSin cs = nco.Next();
+        ref_cos_[k][u] = nco::RoundQ30ToQ15(cs.cos);
+        ref_sin_[k][u] = nco::RoundQ30ToQ15(cs.sin);
+      }
+    }
+    ClearWindow();
+  }
+
+  const BankConfig& config() const { return config_; }
+  const WindowClock& clock() const { return clock_; }
+
+  // Consumes n frames; calls sink(const WindowResult&) at each window end.
+  template <class Sink>
+  void Process(const AdcFrame* frames, size_t n, Sink&& sink) {
+    while (n > 0) {
+      const uint32_t len = static_cast<uint32_t>(
+          Min3(n, clock_.remaining(), kChunkFrames));
+      MixChunkIntoWindow(frames, len);
+      clipped_ += AccumulateChannelStats(frames, len, config_.clip_low, config_.clip_high, stats_);
+      clock_.Advance(len, true);
+      frames += len;
+      n -= len;
+      if (clock_.window_complete()) EmitWindow(sink);
+    }
+  }
+
+  // n frames were lost (overrun): time moves on, their windows are short.
+  template <class Sink>
+  void Skip(uint64_t n, Sink&& sink) {
+    while (n > 0) {
+      const uint32_t len = static_cast<uint32_t>(n < clock_.remaining() ? n : clock_.remaining());
+      clock_.Advance(len, false);
+      n -= len;
+      if (clock_.window_complete()) EmitWindow(sink);
+    }
+  }
+
+ private:
+  static constexpr size_t Min3(size_t a, size_t b, size_t c) {
+    const size_t m = a < b ? a : b;
+    return m < c ? m : c;
+  }
+
+  void MixChunkIntoWindow(const AdcFrame* frames, uint32_t len) {
+    for (uint32_t u = 0; u < len; ++u) {
+      for (size_t c = 0; c < kChannels; ++c) samples_[c][u] = frames[u].ch[c];
+    }
+    // Phase of the chunk's first sample: w * t0 mod 2^32 (only t0's low 32
+    // bits matter, exactly).
+    const uint32_t t0 = static_cast<uint32_t>(clock_.now());
+    for (size_t k = 0; k < config_.num_emitters; ++k) {
+      const nco::CosSin rot = nco::CosSinQ30(config_.emitter[k].frequency_word * t0);
+      for (size_t c = 0; c < kChannels; ++c) {
+        const DotPair d = MixChunk(samples_[c], ref_cos_[k], ref_sin_[k], len);
+        // (C - jS) (cos - j sin) = (C cos - S sin) - j (S cos + C sin)
+        ChannelIq& z = acc_[k][c];
+        z.i += fixed::MulQ30Round(d.with_cos, rot.cos) - fixed::MulQ30Round(d.with_sin, rot.sin);
+        z.q -= fixed::MulQ30Round(d.with_sin, rot.cos) + fixed::MulQ30Round(d.with_cos, rot.sin);
+      }
+    }
+  }
+
+  template <class Sink>
+  void EmitWindow(Sink& sink) {
+    WindowResult r;
+    r.window_samples = clock_.window_samples();
+    r.first_sample = clock_.window_start();
+    r.window_index = static_cast<uint32_t>(r.first_sample / r.window_samples);
+    r.missing_samples = clock_.missing();
+    r.clipped_samples = clipped_;
+    r.reference_scale = kReferenceScale;
+    r.num_emitters = config_.num_emitters;
+    const uint32_t n_eff = r.effective_samples();
+    for (size_t k = 0; k < config_.num_emitters; ++k) {
+      r.emitter[k].id = config_.emitter[k].id;
+      for (size_t c = 0; c < kChannels; ++c) {
+        r.emitter[k].channel[c] = acc_[k][c];
+        r.emitter[k].amplitude_q8[c] = AmplitudeQ8(acc_[k][c], n_eff, kReferenceScale);
+      }
+    }
+    for (size_t c = 0; c < kChannels; ++c) r.stats[c] = stats_[c];
+    sink(static_cast<const WindowResult&>(r));
+    clock_.StartNextWindow();
+    ClearWindow();
+  }
+
+  void ClearWindow() {
+    for (auto& e : acc_)
+      for (auto& z : e) z = ChannelIq{};
+    for (auto& s : stats_) s = ChannelStats{};
+    clipped_ = 0;
+  }
+
+  BankConfig config_{};
+  WindowClock clock_{};
+  int16_t ref_cos_[kMaxEmitters][kChunkFrames] = {};
+  int16_t ref_sin_[kMaxEmitters][kChunkFrames] = {};
+  int16_t samples_[kChannels][kChunkFrames] = {};
+  ChannelIq acc_[kMaxEmitters][kChannels] = {};
+  ChannelStats stats_[kChannels] = {};
+  uint32_t clipped_ = 0;
+};
+
+}  // namespace vlp::demod

@@ -1,0 +1,47 @@
+// What a demodulator bank hands over at the end of each window.
+#pragma once
+
+#include <stdint.h>
+
+#include "vlp/demod/bank_config.h"
+#include "vlp/ring/adc_frame.h"
+
+namespace vlp::demod {
+
+// Per emitter and channel: the complex sum Z = sum x[n] e^{-j w t_n} over
+// the window (t_n absolute sample index), in units of LSB * scale, where
+// scale is WindowResult::reference_scale. A tone A cos(w t + p) gives
+// |Z| = A * N_eff * scale / 2.
+struct ChannelIq {
+  int64_t i = 0;
+  int64_t q = 0;
+};
+
+struct EmitterIq {
+  uint16_t id = 0;
+  ChannelIq channel[kChannels];
+  // Per-channel amplitude (peak, LSB) in Q8: round(2 |Z| 256 / (N_eff scale)).
+  uint32_t amplitude_q8[kChannels] = {};
+};
+
+// Per-channel raw statistics over the window, for the SNR estimate.
+struct ChannelStats {
+  int64_t sum = 0;        // |.| <= 2^15 * 2^20 = 2^35
+  uint64_t sum_sq = 0;    // <= 2^30 * 2^20 = 2^50
+};
+
+struct WindowResult {
+  uint32_t window_index = 0;       // first_sample / N
+  uint64_t first_sample = 0;       // absolute index of the window's first sample
+  uint32_t window_samples = 0;     // N (nominal)
+  uint32_t missing_samples = 0;    // lost to overrun inside this window
+  uint32_t clipped_samples = 0;    // channel-samples at a rail
+  uint32_t reference_scale = 0;    // see ChannelIq
+  uint8_t num_emitters = 0;
+  EmitterIq emitter[kMaxEmitters];
+  ChannelStats stats[kChannels];
+
+  uint32_t effective_samples() const { return window_samples - missing_samples; }
+};
+
+}  // namespace vlp::demod

@@ -1,0 +1,54 @@
+// Broadband SNR of one emitter in a window, in centi-dB, with the paper's
+// convention "SNR in dB over BW = fs/2" (Appendix A): the emitter's signal
+// power summed over the four channels over the residual noise power (window
+// variance of each channel minus every emitter's tone power, summed over the
+// channels). Unmodelled interferers (ambient flicker) count as noise.
+// Window-rate double arithmetic with + - * / only: bit-exact on MCU and host.
+#pragma once
+
+#include <stdint.h>
+
+#include "vlp/demod/window_result.h"
+#include "vlp/fixed/deterministic_log.h"
+#include "vlp/ring/adc_frame.h"
+
+namespace vlp::impact {
+
+inline constexpr int16_t kSnrFloorCb = -9999;
+inline constexpr int16_t kSnrCeilingCb = 20000;
+
+// Tone power (LSB^2) of emitter k over the four channels: sum A_c^2 / 2.
+inline double TonePower(const demod::EmitterIq& e) {
+  double p = 0;
+  for (size_t c = 0; c < kChannels; ++c) {
+    const double a = e.amplitude_q8[c] / 256.0;
+    p += a * a / 2;
+  }
+  return p;
+}
+
+inline int16_t SnrCentiDb(const demod::WindowResult& r, size_t k) {
+  const uint32_t n = r.effective_samples();
+  if (n < 2) return kSnrFloorCb;
+  double variance = 0;
+  for (size_t c = 0; c < kChannels; ++c) {
+    const double mean = static_cast<double>(r.stats[c].sum) / n;
+    variance += static_cast<double>(r.stats[c].sum_sq) / n - mean * mean;
+  }
+  double tones = 0;
+  for (size_t j = 0; j < r.num_emitters; ++j) tones += TonePower(r.emitter[j]);
+  const double signal = TonePower(r.emitter[k]);
+  // The noise left after the tones are removed; floor at the ADC's own
+  // quantisation noise (1/12 LSB^2 per channel) so that a clean simulated
+  // tone gives a finite number.
+  double noise = variance - tones;
+  const double quantisation = kChannels / 12.0;
+  if (noise < quantisation) noise = quantisation;
+  if (!(signal > 0)) return kSnrFloorCb;
+  const double cb = 1000.0 * fixed::DeterministicLog10(signal / noise);
+  if (cb >= kSnrCeilingCb) return kSnrCeilingCb;
+  if (cb <= kSnrFloorCb) return kSnrFloorCb;
+  return static_cast<int16_t>(cb >= 0 ? cb + 0.5 : cb - 0.5);
+}
+
+}  // namespace vlp::impact
