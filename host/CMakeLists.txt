@@ -15,7 +15,12 @@ set(VLP_HOST_MODULES
   reproduce   # paper table reproductions
   cli         # the `vlp` command
 )
+# Developers may build a subset (e.g. -DVLP_ONLY_MODULES="common;reference").
+set(VLP_ONLY_MODULES "" CACHE STRING "Build only these host modules (empty: all)")
 foreach(module IN LISTS VLP_HOST_MODULES)
+  if(VLP_ONLY_MODULES AND NOT module IN_LIST VLP_ONLY_MODULES)
+    continue()
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

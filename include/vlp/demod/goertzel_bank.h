@@ -4,9 +4,11 @@
 // Recursion  s[t] = (x[t] << 8) + 2 cos(w) s[t-1] - s[t-2]
 //   input    int16 shifted to Q8 (8 fraction bits keep the rounding noise of
 //            the recursion 48 dB below one input LSB)
-//   cos(w)   Q30 to double precision (nco::PreciseCosSinQ30): a table value
-//            would move the resonance by up to 5e-6/sin(w) rad/sample;
-//            2 cos(w) s = 2 * MulQ30Round(s, cos)
+//   2cos(w)  written as +-(2 - e), e = 4 sin^2(w/2) (or 4 cos^2(w/2) above
+//            fs/4), e held as a 31-bit mantissa with its own shift (up to
+//            2^-62): a plain Q30 coefficient moves the resonance by
+//            2^-31/sin(w) rad/sample, 0.08 rad over 2^20 samples at 1 kHz;
+//            this keeps the relative frequency error below 2^-31.
 //   state    int64. |s[t]| <= 2^23 * sum|U_t(cos w)| <= 2^23 * t * min(t, 1/sin w);
 //            for N <= 2^20 and f >= fs * 2^-20 that stays below 2^62.
 // At the window end Z' = s[N-1] - e^{-jw} s[N-2] = e^{jw(N-1)} Z, rotated back
@@ -40,9 +42,11 @@ class GoertzelBank {
     config_ = config;
     clock_ = WindowClock(config.window_samples);
     for (size_t k = 0; k < config_.num_emitters; ++k) {
-      const nco::CosSin cs = nco::PreciseCosSinQ30(config_.emitter[k].frequency_word);
+      const uint32_t word = config_.emitter[k].frequency_word;
+      const nco::CosSin cs = nco::PreciseCosSinQ30(word);
       cos_q30_[k] = cs.cos;
       sin_q30_[k] = cs.sin;
+      coefficient_[k] = MakeCoefficient(word);
     }
     ClearWindow();
   }
@@ -80,19 +84,48 @@ class GoertzelBank {
   }
 
  private:
+  // 2 cos(w) = sign (2 - mantissa / 2^shift).
+  struct Coefficient {
+    int32_t sign = 1;
+    int32_t mantissa = 0;
+    int shift = 0;
+  };
+
+  static constexpr Coefficient MakeCoefficient(uint32_t word) {
+    // w/2 (below fs/4) or pi/2 - w/2 (above), both in [0, pi/4].
+    const bool low = word <= (uint32_t{1} << 30);
+    const double half_angle = nco::detail::kPi * static_cast<double>(word) / 4294967296.0;
+    const double arg = low ? half_angle : nco::detail::kPi / 2 - half_angle;
+    const double sn = nco::detail::SinSeries(arg);
+    double e = 4 * sn * sn;  // in [0, 2]
+    Coefficient co;
+    co.sign = low ? 1 : -1;
+    int shift = 0;
+    while (shift < 62 && e * 2 < 2147483648.0 && e > 0) {
+      e *= 2;  // exact
+      ++shift;
+    }
+    co.shift = shift;
+    co.mantissa = static_cast<int32_t>(e + 0.5 < 2147483647.0 ? e + 0.5 : 2147483647.0);
+    return co;
+  }
+
+  static int64_t TwoCosTimes(const Coefficient& co, int64_t s) {
+    return co.sign * (2 * s - fixed::MulShift(s, co.mantissa, co.shift));
+  }
+
   void Step(size_t k, size_t c, int64_t input_q8) {
-    const int64_t s = input_q8 + 2 * fixed::MulQ30Round(s1_[k][c], cos_q30_[k]) - s2_[k][c];
+    const int64_t s = input_q8 + TwoCosTimes(coefficient_[k], s1_[k][c]) - s2_[k][c];
     s2_[k][c] = s1_[k][c];
     s1_[k][c] = s;
   }
 
   void Resonate(size_t k, const AdcFrame* frames, uint32_t len) {
+    const Coefficient co = coefficient_[k];
     for (size_t c = 0; c < kChannels; ++c) {
       int64_t s1 = s1_[k][c], s2 = s2_[k][c];
-      const int32_t cq = cos_q30_[k];
       for (uint32_t t = 0; t < len; ++t) {
-        const int64_t s = (int64_t{frames[t].ch[c]} * (1 << kInputShift)) +
-                          2 * fixed::MulQ30Round(s1, cq) - s2;
+        const int64_t s = (int64_t{frames[t].ch[c]} * (1 << kInputShift)) + TwoCosTimes(co, s1) - s2;
         s2 = s1;
         s1 = s;
       }
@@ -150,6 +183,7 @@ class GoertzelBank {
   WindowClock clock_{};
   int32_t cos_q30_[kMaxEmitters] = {};
   int32_t sin_q30_[kMaxEmitters] = {};
+  Coefficient coefficient_[kMaxEmitters] = {};
   int64_t s1_[kMaxEmitters][kChannels] = {};
   int64_t s2_[kMaxEmitters][kChannels] = {};
   ChannelStats stats_[kChannels] = {};

@@ -1,8 +1,8 @@
 // FDMA IQ demodulator bank, integrate-and-dump: K emitters x 4 channels.
 //
 // Per emitter the complex sum Z = sum_t x[t] e^{-j w t} over each window of N
-// samples is accumulated chunk by chunk. Within a chunk (<= kChunkFrames
-// samples, never crossing a window end) x is mixed with a reference table
+// samples is accumulated chunk by chunk. Chunks are kChunkFrames samples from
+// the window start (the last one shorter); within a chunk x is mixed with a reference table
 // that starts at phase 0: Zc = sum x[t0+u] e^{-j w u}. The chunk's result is
 // then rotated by the exact NCO phase of its first sample, e^{-j w t0}, and
 // added: so the per-sample work is two 16x16 MACs per channel and emitter,
@@ -56,16 +56,19 @@ class IqDemodulatorBank {
   const WindowClock& clock() const { return clock_; }
 
   // Consumes n frames; calls sink(const WindowResult&) at each window end.
+  // Chunks are aligned to the window start, never to the caller's blocks,
+  // so any split of the stream into blocks gives the same bits.
   template <class Sink>
   void Process(const AdcFrame* frames, size_t n, Sink&& sink) {
     while (n > 0) {
       const uint32_t len = static_cast<uint32_t>(
-          Min3(n, clock_.remaining(), kChunkFrames));
-      MixChunkIntoWindow(frames, len);
+          Min3(n, clock_.remaining(), kChunkFrames - chunk_position_));
+      MixIntoChunk(frames, len);
       clipped_ += AccumulateChannelStats(frames, len, config_.clip_low, config_.clip_high, stats_);
       clock_.Advance(len, true);
       frames += len;
       n -= len;
+      if (chunk_position_ == kChunkFrames || clock_.window_complete()) CloseChunk();
       if (clock_.window_complete()) EmitWindow(sink);
     }
   }
@@ -73,6 +76,7 @@ class IqDemodulatorBank {
   // n frames were lost (overrun): time moves on, their windows are short.
   template <class Sink>
   void Skip(uint64_t n, Sink&& sink) {
+    if (chunk_position_ > 0) CloseChunk();
     while (n > 0) {
       const uint32_t len = static_cast<uint32_t>(n < clock_.remaining() ? n : clock_.remaining());
       clock_.Advance(len, false);
@@ -87,23 +91,40 @@ class IqDemodulatorBank {
     return m < c ? m : c;
   }
 
-  void MixChunkIntoWindow(const AdcFrame* frames, uint32_t len) {
+  // Mixes len samples into the open chunk's partial sums (reference tables
+  // from the chunk's current position).
+  void MixIntoChunk(const AdcFrame* frames, uint32_t len) {
+    if (chunk_position_ == 0) chunk_start_ = static_cast<uint32_t>(clock_.now());
     for (uint32_t u = 0; u < len; ++u) {
       for (size_t c = 0; c < kChannels; ++c) samples_[c][u] = frames[u].ch[c];
     }
-    // Phase of the chunk's first sample: w * t0 mod 2^32 (only t0's low 32
-    // bits matter, exactly).
-    const uint32_t t0 = static_cast<uint32_t>(clock_.now());
     for (size_t k = 0; k < config_.num_emitters; ++k) {
-      const nco::CosSin rot = nco::CosSinQ30(config_.emitter[k].frequency_word * t0);
       for (size_t c = 0; c < kChannels; ++c) {
-        const DotPair d = MixChunk(samples_[c], ref_cos_[k], ref_sin_[k], len);
+        const DotPair d = MixChunk(samples_[c], ref_cos_[k] + chunk_position_,
+                                   ref_sin_[k] + chunk_position_, len);
+        partial_[k][c].with_cos += d.with_cos;
+        partial_[k][c].with_sin += d.with_sin;
+      }
+    }
+    chunk_position_ += len;
+  }
+
+  // Rotates the chunk's sums by the NCO phase of its first sample and adds
+  // them to the window: Z += (C - jS) e^{-j w t0}.
+  void CloseChunk() {
+    // w * t0 mod 2^32: only t0's low 32 bits matter, exactly.
+    for (size_t k = 0; k < config_.num_emitters; ++k) {
+      const nco::CosSin rot = nco::CosSinQ30(config_.emitter[k].frequency_word * chunk_start_);
+      for (size_t c = 0; c < kChannels; ++c) {
+        const DotPair d = partial_[k][c];
         // (C - jS) (cos - j sin) = (C cos - S sin) - j (S cos + C sin)
         ChannelIq& z = acc_[k][c];
         z.i += fixed::MulQ30Round(d.with_cos, rot.cos) - fixed::MulQ30Round(d.with_sin, rot.sin);
         z.q -= fixed::MulQ30Round(d.with_sin, rot.cos) + fixed::MulQ30Round(d.with_cos, rot.sin);
+        partial_[k][c] = DotPair{};
       }
     }
+    chunk_position_ = 0;
   }
 
   template <class Sink>
@@ -131,6 +152,9 @@ class IqDemodulatorBank {
   }
 
   void ClearWindow() {
+    for (auto& e : partial_)
+      for (auto& d : e) d = DotPair{};
+    chunk_position_ = 0;
     for (auto& e : acc_)
       for (auto& z : e) z = ChannelIq{};
     for (auto& s : stats_) s = ChannelStats{};
@@ -142,6 +166,9 @@ class IqDemodulatorBank {
   int16_t ref_cos_[kMaxEmitters][kChunkFrames] = {};
   int16_t ref_sin_[kMaxEmitters][kChunkFrames] = {};
   int16_t samples_[kChannels][kChunkFrames] = {};
+  DotPair partial_[kMaxEmitters][kChannels] = {};  // open chunk
+  uint32_t chunk_position_ = 0;                     // samples in the open chunk
+  uint32_t chunk_start_ = 0;                        // its first sample (low 32 bits)
   ChannelIq acc_[kMaxEmitters][kChannels] = {};
   ChannelStats stats_[kChannels] = {};
   uint32_t clipped_ = 0;

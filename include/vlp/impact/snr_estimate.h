@@ -17,12 +17,17 @@ namespace vlp::impact {
 inline constexpr int16_t kSnrFloorCb = -9999;
 inline constexpr int16_t kSnrCeilingCb = 20000;
 
-// Tone power (LSB^2) of emitter k over the four channels: sum A_c^2 / 2.
-inline double TonePower(const demod::EmitterIq& e) {
+// Tone power (LSB^2) of an emitter over the four channels: sum A_c^2 / 2
+// with A_c = 2 |Z_c| / (n scale), from the full-precision sums (|i|, |q| <
+// 2^50 convert to double exactly; Q8 amplitudes would be too coarse for a
+// residual at 60 dB).
+inline double TonePower(const demod::EmitterIq& e, uint32_t n, uint32_t scale) {
+  const double norm = static_cast<double>(n) * scale;
   double p = 0;
   for (size_t c = 0; c < kChannels; ++c) {
-    const double a = e.amplitude_q8[c] / 256.0;
-    p += a * a / 2;
+    const double i = static_cast<double>(e.channel[c].i) / norm;
+    const double q = static_cast<double>(e.channel[c].q) / norm;
+    p += 2 * (i * i + q * q);
   }
   return p;
 }
@@ -36,8 +41,8 @@ inline int16_t SnrCentiDb(const demod::WindowResult& r, size_t k) {
     variance += static_cast<double>(r.stats[c].sum_sq) / n - mean * mean;
   }
   double tones = 0;
-  for (size_t j = 0; j < r.num_emitters; ++j) tones += TonePower(r.emitter[j]);
-  const double signal = TonePower(r.emitter[k]);
+  for (size_t j = 0; j < r.num_emitters; ++j) tones += TonePower(r.emitter[j], n, r.reference_scale);
+  const double signal = TonePower(r.emitter[k], n, r.reference_scale);
   // The noise left after the tones are removed; floor at the ADC's own
   // quantisation noise (1/12 LSB^2 per channel) so that a clean simulated
   // tone gives a finite number.

@@ -3,10 +3,10 @@
 //
 //   phase      : uint32, one turn = 2^32 (wraps exactly, no drift ever)
 //   freq. word : round(f / fs * 2^32); resolution fs / 2^32 (0.23 mHz at 1 MS/s)
-//   table      : 2^10 entries Q30; index = top 10 phase bits, the next 16 bits
-//                interpolate. Interpolation error <= (2pi/1024)^2/8 = 4.7e-6
-//                (-106 dBc); Q15 output rounding then dominates (spurs below
-//                -90 dBc, measured in tests/core/nco).
+//   table      : 2^10 entries Q30; nearest entry plus a second-order Taylor
+//                step over the remaining 22 phase bits: error <= 4.8e-9
+//                (-166 dBc), a few Q30 LSB. The Q15 reference tables' rounding
+//                then dominates (spurs measured in tests/core/nco).
 #pragma once
 
 #include <stdint.h>
@@ -33,23 +33,33 @@ constexpr double WordFrequency(uint32_t word, double sample_rate_hz) {
   return static_cast<double>(word) * sample_rate_hz / 4294967296.0;
 }
 
-// sin of a phase, Q30 (amplitude kSineAmplitude).
-constexpr int32_t SinQ30(uint32_t phase) {
-  const uint32_t index = phase >> (32 - kSineTableBits);
-  const int32_t frac = static_cast<int32_t>((phase >> (16 - kSineTableBits)) & 0xFFFFu);
-  const int32_t a = kSineTable.value[index];
-  const int32_t b = kSineTable.value[index + 1];
-  // |b - a| < 2^23, times 2^16: needs 64 bits.
-  return a + static_cast<int32_t>((static_cast<int64_t>(b - a) * frac) >> 16);
-}
-
+// cos and sin of a phase, Q30 (amplitude kSineAmplitude): the nearest table
+// entry (s0, c0) and a second-order Taylor step over the residual angle d
+// (|d| <= pi/1024): sin = s0 + d c0 - d^2/2 s0, cos = c0 - d s0 - d^2/2 c0.
+// Truncation error <= d^3/6 = 4.8e-9 (-166 dBc); integer arithmetic only.
 constexpr CosSin CosSinQ30(uint32_t phase) {
-  return {SinQ30(phase + (uint32_t{1} << 30)), SinQ30(phase)};
+  constexpr int kIndexShift = 32 - kSineTableBits;
+  const uint32_t index = (phase + (uint32_t{1} << (kIndexShift - 1))) >> kIndexShift;  // nearest
+  const int32_t residual = static_cast<int32_t>(phase - (index << kIndexShift));  // |.| <= 2^21
+  const uint32_t i = index & (kSineTableSize - 1);
+  const int64_t s0 = kSineTable.value[i];
+  const int64_t c0 = kSineTable.value[(i + kSineTableSize / 4) & (kSineTableSize - 1)];
+  // d in Q31 radians: residual turns 2^-32 * 2 pi * 2^31 = residual * pi.
+  constexpr int64_t kPiQ29 = 1686629713;  // round(pi * 2^29)
+  const int64_t d = (residual * kPiQ29 + (int64_t{1} << 28)) >> 29;      // |d| < 2^23
+  const int64_t half_d2 = (d * d + (int64_t{1} << 31)) >> 32;              // d^2/2, Q31
+  const int64_t sin = s0 + ((d * c0 + (int64_t{1} << 30)) >> 31) - ((half_d2 * s0 + (int64_t{1} << 30)) >> 31);
+  const int64_t cos = c0 - ((d * s0 + (int64_t{1} << 30)) >> 31) - ((half_d2 * c0 + (int64_t{1} << 30)) >> 31);
+  return {static_cast<int32_t>(cos), static_cast<int32_t>(sin)};
 }
 
-// Q30 -> Q15 with rounding (Q15 peak 32767: the int16 reference tables).
+constexpr int32_t SinQ30(uint32_t phase) { return CosSinQ30(phase).sin; }
+
+// Q30 (peak 2^30 - 1) -> int16 with peak exactly 32767, rounded: the IQ
+// bank's reference tables, whose scale is then 32767 and |x * r| < 2^30
+// for every int16 sample x.
 constexpr int16_t RoundQ30ToQ15(int32_t v) {
-  return static_cast<int16_t>((v + (1 << 14)) >> 15);
+  return static_cast<int16_t>((static_cast<int64_t>(v) * 32767 + (int64_t{1} << 29)) >> 30);
 }
 
 // cos/sin of a phase to double precision, rounded to Q30 (error <= 2^-31).

@@ -1,0 +1,59 @@
+#include "vlp/fixed/fixed_math.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "vlp/fixed/deterministic_log.h"
+
+namespace vlp::fixed {
+namespace {
+
+TEST(FixedMath, MulQ30MatchesWideProduct) {
+  std::mt19937_64 rng(7);
+  for (int trial = 0; trial < 200000; ++trial) {
+    // |a| < 2^61 and any b: the result fits in 64 bits.
+    const int64_t a = static_cast<int64_t>(rng()) >> (3 + trial % 40);
+    const int32_t b = static_cast<int32_t>(rng());
+    const __int128 exact = static_cast<__int128>(a) * b;
+    ASSERT_EQ(MulQ30(a, b), static_cast<int64_t>(exact >> 30)) << a << " * " << b;
+    ASSERT_EQ(MulQ30Round(a, b), static_cast<int64_t>((exact + (__int128{1} << 29)) >> 30));
+  }
+  EXPECT_EQ(MulQ30(int64_t{1} << 40, 1 << 30), int64_t{1} << 40);
+  EXPECT_EQ(MulQ30(-3, 1 << 29), -2);  // floor(-1.5)
+}
+
+TEST(FixedMath, IsqrtIsFloorOfSqrt) {
+  std::mt19937_64 rng(3);
+  for (int trial = 0; trial < 100000; ++trial) {
+    const uint64_t v = rng() >> (trial % 64);
+    const uint64_t r = Isqrt64(v);
+    ASSERT_LE(static_cast<__int128>(r) * r, v);
+    ASSERT_GT(static_cast<__int128>(r + 1) * (r + 1), v);
+  }
+  EXPECT_EQ(Isqrt64(0), 0u);
+  EXPECT_EQ(Isqrt64(std::numeric_limits<uint64_t>::max()), 0xFFFFFFFFu);
+}
+
+TEST(FixedMath, RoundDivAndShift) {
+  EXPECT_EQ(RoundDiv(7, 2), 4);
+  EXPECT_EQ(RoundDiv(-7, 2), -4);
+  EXPECT_EQ(RoundDiv(5, 3), 2);
+  EXPECT_EQ(NormalizingShift(uint64_t{1} << 40, 31), 10);
+  EXPECT_EQ(NormalizingShift(100, 31), 0);
+  EXPECT_EQ(BitLength(0), 0);
+  EXPECT_EQ(BitLength(255), 8);
+}
+
+TEST(FixedMath, DeterministicLog10MatchesLibm) {
+  for (double x : {1e-9, 0.5, 1.0, 2.0, 3.0, 10.0, 12345.678, 1e12}) {
+    EXPECT_NEAR(DeterministicLog10(x), std::log10(x), 1e-12) << x;
+  }
+  EXPECT_EQ(DeterministicLog10(0.0), -400.0);
+  EXPECT_EQ(DeterministicLog10(std::nan("")), -400.0);
+}
+
+}  // namespace
+}  // namespace vlp::fixed
