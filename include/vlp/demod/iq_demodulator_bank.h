@@ -29,14 +29,15 @@
 
 namespace vlp::demod {
 
-class IqDemodulatorBank {
+template <class MixKernel>
+class BasicIqDemodulatorBank {
  public:
   static constexpr uint32_t kChunkFrames = 256;
   static constexpr uint32_t kReferenceScale = 32767;  // Q15 peak of the tables
 
-  IqDemodulatorBank() = default;
+  BasicIqDemodulatorBank() = default;
   // config must pass Validate(); it is copied.
-  explicit IqDemodulatorBank(const BankConfig& config) { Configure(config); }
+  explicit BasicIqDemodulatorBank(const BankConfig& config) { Configure(config); }
 
   void Configure(const BankConfig& config) {
     config_ = config;
@@ -100,8 +101,8 @@ class IqDemodulatorBank {
     }
     for (size_t k = 0; k < config_.num_emitters; ++k) {
       for (size_t c = 0; c < kChannels; ++c) {
-        const DotPair d = MixChunk(samples_[c], ref_cos_[k] + chunk_position_,
-                                   ref_sin_[k] + chunk_position_, len);
+        const DotPair d = MixKernel::Mix(samples_[c], ref_cos_[k] + chunk_position_,
+                                         ref_sin_[k] + chunk_position_, len);
         partial_[k][c].with_cos += d.with_cos;
         partial_[k][c].with_sin += d.with_sin;
       }
@@ -173,5 +174,9 @@ class IqDemodulatorBank {
   ChannelStats stats_[kChannels] = {};
   uint32_t clipped_ = 0;
 };
+
+// The bank with the portable kernel: what the host replay runs unless it
+// picks an optimised kernel (same bits, by test).
+using IqDemodulatorBank = BasicIqDemodulatorBank<PortableMixKernel>;
 
 }  // namespace vlp::demod

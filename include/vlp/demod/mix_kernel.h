@@ -18,6 +18,14 @@ struct DotPair {
   int64_t with_sin = 0;
 };
 
+// The kernel interface the IQ bank is templated on (BasicIqDemodulatorBank):
+// a type with a static Mix(x, ref_cos, ref_sin, n) returning the DotPair.
+// Pointers may be at any int16 alignment. A board or the host may bring a
+// faster one; tests/core/demod compares every kernel with this one.
+struct PortableMixKernel {
+  static DotPair Mix(const int16_t* x, const int16_t* ref_cos, const int16_t* ref_sin, size_t n);
+};
+
 inline DotPair MixChunk(const int16_t* x, const int16_t* ref_cos, const int16_t* ref_sin,
                         size_t n) {
   int64_t c = 0, s = 0;
@@ -26,6 +34,11 @@ inline DotPair MixChunk(const int16_t* x, const int16_t* ref_cos, const int16_t*
     s += static_cast<int32_t>(x[t]) * ref_sin[t];
   }
   return {c, s};
+}
+
+inline DotPair PortableMixKernel::Mix(const int16_t* x, const int16_t* ref_cos,
+                                      const int16_t* ref_sin, size_t n) {
+  return MixChunk(x, ref_cos, ref_sin, n);
 }
 
 }  // namespace vlp::demod
