@@ -1,19 +1,21 @@
-// FDMA Goertzel bank: K emitters x 4 channels, one resonator per pair,
-// restarted every window. Same interface and WindowResult as the IQ bank.
+// FDMA Goertzel bank: K emitters x 4 channels. Same interface and
+// WindowResult as the IQ bank.
 //
-// Recursion  s[t] = (x[t] << 8) + 2 cos(w) s[t-1] - s[t-2]
-//   input    int16 shifted to Q8 (8 fraction bits keep the rounding noise of
-//            the recursion 48 dB below one input LSB)
-//   2cos(w)  written as +-(2 - e), e = 4 sin^2(w/2) (or 4 cos^2(w/2) above
-//            fs/4), e held as a 31-bit mantissa with its own shift (up to
-//            2^-62): a plain Q30 coefficient moves the resonance by
-//            2^-31/sin(w) rad/sample, 0.08 rad over 2^20 samples at 1 kHz;
-//            this keeps the relative frequency error below 2^-31.
-//   state    int64. |s[t]| <= 2^23 * sum|U_t(cos w)| <= 2^23 * t * min(t, 1/sin w);
-//            for N <= 2^20 and f >= fs * 2^-20 that stays below 2^62.
-// At the window end Z' = s[N-1] - e^{-jw} s[N-2] = e^{jw(N-1)} Z, rotated back
-// by the exact NCO phase so that I/Q are phase-comparable with the IQ bank.
-// Z's scale is 256 (Q8), see WindowResult::reference_scale.
+// The resonator runs over chunks of kChunkFrames samples (aligned to the
+// window start, the last one shorter) and restarts for each, so its state
+// stays in 32 bits — one 32x32->64 multiply per step, what an MCU does in
+// one instruction (SMMULR-class) and a host vectorises. Each chunk's result
+// Z' = s[L-1] - e^{-jw} s[L-2] = e^{jw(L-1)} sum_u x[t0+u] e^{-jwu} is
+// rotated by the exact NCO phase e^{-jw(t0+L-1)} and added to the window.
+//
+// Formats (docs/fixed-point.md):
+//   input    x << F, F = 21 - bits(max |rail|): 5 for 16-bit input, 9 for a
+//            12-bit ADC; Z's scale is 2^F (WindowResult::reference_scale).
+//            The feedback's rounding acts as input noise of 0.29 * 2^-F LSB.
+//   2cos(w)  Q30 int32 (rounded from double precision); within a 32-sample
+//            chunk its error moves the phase by < 32 * 2^-30 / sin(w) rad
+//   state    int32: |s[t]| <= |x|max 2^F sum_{u<=t}(u+1) <= 2^(F+bits) 528 < 2^31
+//   chunk Z' int64, window Z int64 (|Z| <= 2^(15+F) N < 2^40)
 #pragma once
 
 #include <stddef.h>
@@ -32,8 +34,8 @@ namespace vlp::demod {
 
 class GoertzelBank {
  public:
-  static constexpr uint32_t kReferenceScale = 256;  // Q8 input
-  static constexpr int kInputShift = 8;
+  static constexpr uint32_t kChunkFrames = 32;
+  static constexpr size_t kLanes = kMaxEmitters * kChannels;
 
   GoertzelBank() = default;
   explicit GoertzelBank(const BankConfig& config) { Configure(config); }
@@ -41,42 +43,51 @@ class GoertzelBank {
   void Configure(const BankConfig& config) {
     config_ = config;
     clock_ = WindowClock(config.window_samples);
+    const uint32_t low = static_cast<uint32_t>(-static_cast<int32_t>(config.clip_low));
+    const uint32_t high = static_cast<uint32_t>(config.clip_high < 0 ? 0 : config.clip_high);
+    // Samples beyond the rails are possible (they count as clipped), so the
+    // format follows int16's full range unless the rails are narrower.
+    const uint32_t max_abs = low > high ? low : high;
+    input_shift_ = 21 - fixed::BitLength(max_abs > 32768u ? 32768u : max_abs);
+    if (input_shift_ > 14) input_shift_ = 14;
     for (size_t k = 0; k < config_.num_emitters; ++k) {
       const uint32_t word = config_.emitter[k].frequency_word;
       const nco::CosSin cs = nco::PreciseCosSinQ30(word);
       cos_q30_[k] = cs.cos;
       sin_q30_[k] = cs.sin;
-      coefficient_[k] = MakeCoefficient(word);
+      const int64_t two_cos = int64_t{2} * cs.cos;  // Q30, |.| <= 2^31 - 2
+      for (size_t c = 0; c < kChannels; ++c) two_cos_q30_[k * kChannels + c] = static_cast<int32_t>(two_cos);
     }
     ClearWindow();
   }
 
   const BankConfig& config() const { return config_; }
   const WindowClock& clock() const { return clock_; }
+  uint32_t reference_scale() const { return uint32_t{1} << input_shift_; }
 
   template <class Sink>
   void Process(const AdcFrame* frames, size_t n, Sink&& sink) {
     while (n > 0) {
-      const uint32_t len = static_cast<uint32_t>(n < clock_.remaining() ? n : clock_.remaining());
-      for (size_t k = 0; k < config_.num_emitters; ++k) Resonate(k, frames, len);
+      const uint32_t len = static_cast<uint32_t>(
+          Min3(n, clock_.remaining(), kChunkFrames - chunk_position_));
+      if (chunk_position_ == 0) chunk_start_ = static_cast<uint32_t>(clock_.now());
+      Resonate(frames, len);
+      chunk_position_ += len;
       clipped_ += AccumulateChannelStats(frames, len, config_.clip_low, config_.clip_high, stats_);
       clock_.Advance(len, true);
       frames += len;
       n -= len;
+      if (chunk_position_ == kChunkFrames || clock_.window_complete()) CloseChunk();
       if (clock_.window_complete()) EmitWindow(sink);
     }
   }
 
-  // Lost frames: the resonators see zeros (time, and so phase, moves on).
+  // Lost frames (overrun): the open chunk is closed as it is, time moves on.
   template <class Sink>
   void Skip(uint64_t n, Sink&& sink) {
+    if (chunk_position_ > 0) CloseChunk();
     while (n > 0) {
       const uint32_t len = static_cast<uint32_t>(n < clock_.remaining() ? n : clock_.remaining());
-      for (size_t k = 0; k < config_.num_emitters; ++k) {
-        for (uint32_t t = 0; t < len; ++t) {
-          for (size_t c = 0; c < kChannels; ++c) Step(k, c, 0);
-        }
-      }
       clock_.Advance(len, false);
       n -= len;
       if (clock_.window_complete()) EmitWindow(sink);
@@ -84,54 +95,68 @@ class GoertzelBank {
   }
 
  private:
-  // 2 cos(w) = sign (2 - mantissa / 2^shift).
-  struct Coefficient {
-    int32_t sign = 1;
-    int32_t mantissa = 0;
-    int shift = 0;
-  };
-
-  static constexpr Coefficient MakeCoefficient(uint32_t word) {
-    // w/2 (below fs/4) or pi/2 - w/2 (above), both in [0, pi/4].
-    const bool low = word <= (uint32_t{1} << 30);
-    const double half_angle = nco::detail::kPi * static_cast<double>(word) / 4294967296.0;
-    const double arg = low ? half_angle : nco::detail::kPi / 2 - half_angle;
-    const double sn = nco::detail::SinSeries(arg);
-    double e = 4 * sn * sn;  // in [0, 2]
-    Coefficient co;
-    co.sign = low ? 1 : -1;
-    int shift = 0;
-    while (shift < 62 && e * 2 < 2147483648.0 && e > 0) {
-      e *= 2;  // exact
-      ++shift;
-    }
-    co.shift = shift;
-    co.mantissa = static_cast<int32_t>(e + 0.5 < 2147483647.0 ? e + 0.5 : 2147483647.0);
-    return co;
+  static constexpr size_t Min3(size_t a, size_t b, size_t c) {
+    const size_t m = a < b ? a : b;
+    return m < c ? m : c;
   }
 
-  static int64_t TwoCosTimes(const Coefficient& co, int64_t s) {
-    return co.sign * (2 * s - fixed::MulShift(s, co.mantissa, co.shift));
-  }
-
-  void Step(size_t k, size_t c, int64_t input_q8) {
-    const int64_t s = input_q8 + TwoCosTimes(coefficient_[k], s1_[k][c]) - s2_[k][c];
-    s2_[k][c] = s1_[k][c];
-    s1_[k][c] = s;
-  }
-
-  void Resonate(size_t k, const AdcFrame* frames, uint32_t len) {
-    const Coefficient co = coefficient_[k];
-    for (size_t c = 0; c < kChannels; ++c) {
-      int64_t s1 = s1_[k][c], s2 = s2_[k][c];
-      for (uint32_t t = 0; t < len; ++t) {
-        const int64_t s = (int64_t{frames[t].ch[c]} * (1 << kInputShift)) + TwoCosTimes(co, s1) - s2;
-        s2 = s1;
-        s1 = s;
+  // Eight lanes (two emitters x four channels) advance together, their
+  // state in locals: independent chains, and a fixed-width inner loop that
+  // compilers vectorise (the lane count is padded to a multiple of 8).
+  void Resonate(const AdcFrame* frames, uint32_t len) {
+    constexpr size_t kGroup = 2 * kChannels;
+    const size_t lanes = size_t{config_.num_emitters} * kChannels;
+    const int shift = input_shift_;
+    for (size_t g = 0; g < lanes; g += kGroup) {
+      int32_t s1[kGroup], s2[kGroup], coefficient[kGroup];
+      for (size_t l = 0; l < kGroup; ++l) {
+        s1[l] = s1_[g + l];
+        s2[l] = s2_[g + l];
+        coefficient[l] = two_cos_q30_[g + l];
       }
-      s1_[k][c] = s1;
-      s2_[k][c] = s2;
+      for (uint32_t t = 0; t < len; ++t) {
+        // Samples beyond the rails (counted as clipped) are held at the rail:
+        // the state's headroom is sized for the rails.
+        int32_t x[kGroup];
+        for (size_t l = 0; l < kGroup; ++l) {
+          int32_t v = frames[t].ch[l % kChannels];
+          v = v < config_.clip_low ? config_.clip_low : (v > config_.clip_high ? config_.clip_high : v);
+          x[l] = v * (1 << shift);
+        }
+        for (size_t l = 0; l < kGroup; ++l) {
+          const int32_t feedback = static_cast<int32_t>(
+              (static_cast<int64_t>(coefficient[l]) * s1[l] + (int64_t{1} << 29)) >> 30);
+          const int32_t s = x[l] + feedback - s2[l];
+          s2[l] = s1[l];
+          s1[l] = s;
+        }
+      }
+      for (size_t l = 0; l < kGroup; ++l) {
+        s1_[g + l] = s1[l];
+        s2_[g + l] = s2[l];
+      }
     }
+  }
+
+  // Z += (s1 - e^{-jw} s2) e^{-jw(t0 + L - 1)} for every lane; restart.
+  void CloseChunk() {
+    for (size_t k = 0; k < config_.num_emitters; ++k) {
+      const uint32_t word = config_.emitter[k].frequency_word;
+      const nco::CosSin rot = nco::CosSinQ30(word * (chunk_start_ + chunk_position_ - 1));
+      for (size_t c = 0; c < kChannels; ++c) {
+        const size_t l = k * kChannels + c;
+        const int64_t s1 = s1_[l], s2 = s2_[l];
+        const int64_t re = s1 - ((cos_q30_[k] * s2 + (int64_t{1} << 29)) >> 30);
+        const int64_t im = (sin_q30_[k] * s2 + (int64_t{1} << 29)) >> 30;
+        // (re + j im)(cos - j sin) = (re cos + im sin) + j (im cos - re sin)
+        ChannelIq& z = acc_[k][c];
+        z.i += fixed::MulQ30Round(re, rot.cos) + fixed::MulQ30Round(im, rot.sin);
+        z.q += fixed::MulQ30Round(im, rot.cos) - fixed::MulQ30Round(re, rot.sin);
+        s1_[l] = 0;
+        s2_[l] = 0;
+      }
+    }
+    chunk_position_ = 0;
   }
 
   template <class Sink>
@@ -142,26 +167,14 @@ class GoertzelBank {
     r.window_index = static_cast<uint32_t>(r.first_sample / r.window_samples);
     r.missing_samples = clock_.missing();
     r.clipped_samples = clipped_;
-    r.reference_scale = kReferenceScale;
+    r.reference_scale = reference_scale();
     r.num_emitters = config_.num_emitters;
     const uint32_t n_eff = r.effective_samples();
-    const uint32_t n = r.window_samples;
     for (size_t k = 0; k < config_.num_emitters; ++k) {
       r.emitter[k].id = config_.emitter[k].id;
-      const uint32_t word = config_.emitter[k].frequency_word;
-      // Z' = s1 - (cos w - j sin w) s2 ; Z = Z' e^{-jw(N-1)}, then e^{-j w t0}
-      // for the window's absolute start, as the IQ bank does.
-      const uint32_t back = word * (n - 1) + word * static_cast<uint32_t>(r.first_sample);
-      const nco::CosSin rot = nco::CosSinQ30(back);
       for (size_t c = 0; c < kChannels; ++c) {
-        const int64_t re = s1_[k][c] - fixed::MulQ30Round(s2_[k][c], cos_q30_[k]);
-        const int64_t im = fixed::MulQ30Round(s2_[k][c], sin_q30_[k]);
-        // (re + j im)(cos - j sin) = (re cos + im sin) + j (im cos - re sin)
-        ChannelIq z;
-        z.i = fixed::MulQ30Round(re, rot.cos) + fixed::MulQ30Round(im, rot.sin);
-        z.q = fixed::MulQ30Round(im, rot.cos) - fixed::MulQ30Round(re, rot.sin);
-        r.emitter[k].channel[c] = z;
-        r.emitter[k].amplitude_q8[c] = AmplitudeQ8(z, n_eff, kReferenceScale);
+        r.emitter[k].channel[c] = acc_[k][c];
+        r.emitter[k].amplitude_q8[c] = AmplitudeQ8(acc_[k][c], n_eff, r.reference_scale);
       }
     }
     for (size_t c = 0; c < kChannels; ++c) r.stats[c] = stats_[c];
@@ -171,21 +184,26 @@ class GoertzelBank {
   }
 
   void ClearWindow() {
-    for (auto& e : s1_)
-      for (auto& v : e) v = 0;
-    for (auto& e : s2_)
-      for (auto& v : e) v = 0;
+    for (auto& v : s1_) v = 0;
+    for (auto& v : s2_) v = 0;
+    for (auto& e : acc_)
+      for (auto& z : e) z = ChannelIq{};
     for (auto& s : stats_) s = ChannelStats{};
     clipped_ = 0;
+    chunk_position_ = 0;
   }
 
   BankConfig config_{};
   WindowClock clock_{};
+  int input_shift_ = 5;
   int32_t cos_q30_[kMaxEmitters] = {};
   int32_t sin_q30_[kMaxEmitters] = {};
-  Coefficient coefficient_[kMaxEmitters] = {};
-  int64_t s1_[kMaxEmitters][kChannels] = {};
-  int64_t s2_[kMaxEmitters][kChannels] = {};
+  int32_t two_cos_q30_[kLanes] = {};  // per lane, so the inner loop is uniform
+  int32_t s1_[kLanes] = {};
+  int32_t s2_[kLanes] = {};
+  uint32_t chunk_position_ = 0;
+  uint32_t chunk_start_ = 0;
+  ChannelIq acc_[kMaxEmitters][kChannels] = {};
   ChannelStats stats_[kChannels] = {};
   uint32_t clipped_ = 0;
 };

@@ -204,3 +204,33 @@ TEST(BankConfig, ValidateRejectsWhatCannotWork) {
 
 }  // namespace
 }  // namespace vlp::demod
+
+namespace vlp::demod {
+namespace {
+
+// A 12-bit configuration fed with full 16-bit samples: the Goertzel holds
+// them at the rails (its headroom is sized for them), counts them, and
+// nothing overflows (UBSan would stop the test).
+TEST(GoertzelBank, SamplesBeyondTheRailsAreHeldAndCounted) {
+  auto config = testing::MakeBankConfig({50000}, 1e6, 1000);
+  config.clip_low = -2048;
+  config.clip_high = 2047;
+  GoertzelBank bank(config);
+  EXPECT_EQ(bank.reference_scale(), 1u << 9);
+  std::vector<AdcFrame> frames(1000);
+  for (size_t t = 0; t < frames.size(); ++t)
+    for (auto& v : frames[t].ch) v = (t / 10) % 2 ? 32767 : -32768;
+  const auto windows = testing::RunBank(bank, frames);
+  ASSERT_EQ(windows.size(), 1u);
+  EXPECT_EQ(windows[0].clipped_samples, 4000u);
+  // Same as the square wave at the rails.
+  for (auto& f : frames)
+    for (auto& v : f.ch) v = v > 0 ? 2047 : -2048;
+  GoertzelBank railed(config);
+  const auto expected = testing::RunBank(railed, frames);
+  EXPECT_EQ(windows[0].emitter[0].channel[0].i, expected[0].emitter[0].channel[0].i);
+  EXPECT_EQ(windows[0].emitter[0].channel[0].q, expected[0].emitter[0].channel[0].q);
+}
+
+}  // namespace
+}  // namespace vlp::demod
