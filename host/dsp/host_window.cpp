@@ -1,0 +1,50 @@
+#include "vlp/dsp/host_window.h"
+
+#include <cmath>
+
+namespace vlp::dsp {
+
+HostMeasurement MeasureEmitter(const HostWindow& w, size_t k, double length_x_mm, double length_y_mm) {
+  HostMeasurement m;
+  const double* i = w.emitter[k].current;
+  const double sum = i[kX1] + i[kX2] + i[kY1] + i[kY2];
+  if (sum > 0 && std::isfinite(sum)) {
+    m.valid = true;
+    m.x_mm = length_x_mm / 2 * ((i[kX2] + i[kY1]) - (i[kX1] + i[kY2])) / sum;
+    m.y_mm = length_y_mm / 2 * ((i[kX2] + i[kY2]) - (i[kX1] + i[kY1])) / sum;
+  }
+  auto tone_power = [&](size_t j) {
+    double p = 0;
+    for (double a : w.emitter[j].channel_amplitude) p += a * a / 2;
+    return p;
+  };
+  double variance = 0, tones = 0;
+  for (double v : w.channel_variance) variance += v;
+  for (size_t j = 0; j < w.num_emitters; ++j) tones += tone_power(j);
+  // Same floor as the core: the ADC's quantisation noise, 1/12 LSB^2 per channel.
+  const double noise = std::fmax(variance - tones, kChannels / 12.0);
+  const double signal = tone_power(k);
+  m.snr_db = signal > 0 ? 10 * std::log10(signal / noise) : -99.99;
+  return m;
+}
+
+void WindowStatistics::Add(const AdcFrame& f, int16_t clip_low, int16_t clip_high) {
+  for (size_t c = 0; c < kChannels; ++c) {
+    const double x = f.ch[c];
+    sum_[c] += x;
+    sum_sq_[c] += x * x;
+    clipped_ += (f.ch[c] <= clip_low) | (f.ch[c] >= clip_high);
+  }
+}
+
+void WindowStatistics::Finish(uint32_t n, HostWindow* w) {
+  for (size_t c = 0; c < kChannels; ++c) {
+    const double mean = sum_[c] / n;
+    w->channel_variance[c] = sum_sq_[c] / n - mean * mean;
+    sum_[c] = sum_sq_[c] = 0;
+  }
+  w->clipped_samples = clipped_;
+  clipped_ = 0;
+}
+
+}  // namespace vlp::dsp

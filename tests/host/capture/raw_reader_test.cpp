@@ -1,0 +1,88 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include "vlp/capture/open_capture.h"
+#include "vlp/capture/raw_reader.h"
+#include "vlp/common/error.h"
+#include "wav_bytes.h"
+
+namespace vlp::capture {
+namespace {
+
+class RawFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / ("vlp_raw_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string Write(const std::string& name, const std::string& bytes) {
+    const std::string p = (dir_ / name).string();
+    std::ofstream(p, std::ios::binary) << bytes;
+    return p;
+  }
+  std::string ErrorOf(const std::string& path, std::optional<double> rate) {
+    try {
+      OpenCapture(path, rate);
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "";
+  }
+  std::filesystem::path dir_;
+};
+
+std::string Frames(int n) {
+  std::string s;
+  for (int i = 0; i < 4 * n; ++i) testing::Put16(s, static_cast<uint16_t>(i - 100));
+  return s;
+}
+
+TEST_F(RawFiles, ReadsLittleEndianWithSidecar) {
+  const std::string p = Write("a.raw", Frames(10));
+  Write("a.raw.toml", "sample_rate_hz = 250000\nchannels = 4\n");
+  auto r = OpenCapture(p);
+  EXPECT_EQ(r->sample_rate_hz(), 250000.0);
+  EXPECT_EQ(r->total_frames(), 10u);
+  AdcFrame f[16];
+  EXPECT_EQ(r->Read(f, 3), 3u);
+  EXPECT_EQ(r->Read(f + 3, 16), 7u);
+  EXPECT_EQ(r->Read(f, 16), 0u);
+  EXPECT_EQ(f[0].ch[0], -100);
+  EXPECT_EQ(f[9].ch[3], 39 - 100);
+}
+
+TEST_F(RawFiles, StemSidecarAndCommandLineRate) {
+  const std::string p = Write("b.bin", Frames(2));
+  Write("b.toml", "sample_rate_hz = 1e6\n");
+  EXPECT_EQ(OpenCapture(p)->sample_rate_hz(), 1e6);
+  EXPECT_EQ(OpenCapture(p, 1e6)->sample_rate_hz(), 1e6);
+  EXPECT_NE(ErrorOf(p, 2e6).find("does not match the sidecar"), std::string::npos);
+  const std::string q = Write("c.raw", Frames(2));
+  EXPECT_EQ(OpenCapture(q, 5e5)->sample_rate_hz(), 5e5);
+  EXPECT_NE(ErrorOf(q, std::nullopt).find("give --sample-rate"), std::string::npos);
+}
+
+TEST_F(RawFiles, BadInputs) {
+  const std::string p = Write("t.raw", Frames(3) + "abc");
+  EXPECT_NE(ErrorOf(p, 1e6).find("truncated raw capture"), std::string::npos);
+  const std::string q = Write("s.raw", Frames(3));
+  Write("s.raw.toml", "sample_rate_hz = 1e6\nchannels = 2\n");
+  EXPECT_NE(ErrorOf(q, std::nullopt).find("channels = 2; need 4"), std::string::npos);
+  Write("s.raw.toml", "sample_rate_hz = 1e6\nrate = 3\n");
+  EXPECT_NE(ErrorOf(q, std::nullopt).find("unknown key 'rate'"), std::string::npos);
+  Write("s.raw.toml", "channels = 4\n");
+  EXPECT_NE(ErrorOf(q, std::nullopt).find("missing key 'sample_rate_hz'"), std::string::npos);
+  Write("s.raw.toml", "sample_rate_hz = [\n");
+  EXPECT_NE(ErrorOf(q, std::nullopt).find("TOML error"), std::string::npos);
+  EXPECT_NE(ErrorOf((dir_ / "none.wav").string(), std::nullopt).find("no such file"), std::string::npos);
+  const std::string x = Write("x.flac", "x");
+  EXPECT_NE(ErrorOf(x, std::nullopt).find("unknown capture type"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace vlp::capture
