@@ -100,7 +100,7 @@ ReceiverFile ParseReceiverConfig(const std::string& text, const std::string& nam
   ReceiverFile f;
   f.path = name;
   TableReader top(root, "", name);
-  top.Allow({"sample_rate_hz", "window_samples", "method", "impact_estimator", "min_snr_db",
+  top.Allow({"sample_rate_hz", "window_samples", "method", "window_taper", "impact_estimator", "min_snr_db",
              "min_amplitude_lsb", "adc", "psd", "emitter"});
   f.sample_rate_hz = top.NumberOr("sample_rate_hz", false);
   if (f.sample_rate_hz && *f.sample_rate_hz <= 0) top.Fail(*root.get("sample_rate_hz"), "sample_rate_hz must be positive");
@@ -120,6 +120,10 @@ ReceiverFile ParseReceiverConfig(const std::string& text, const std::string& nam
     if (*est == "coherent") f.estimator = impact::Estimator::kCoherent;
     else if (*est == "magnitude") f.estimator = impact::Estimator::kMagnitude;
     else top.Fail(*root.get("impact_estimator"), "impact_estimator '" + *est + "' is not coherent or magnitude");
+  }
+  if (const auto taper = top.NumberOr("window_taper", false)) {
+    if (*taper < 0 || *taper > 1) top.Fail(*root.get("window_taper"), "window_taper must be in 0..1");
+    f.window_taper = *taper;
   }
   f.min_snr_db = top.NumberOr("min_snr_db", false);
   f.min_amplitude_lsb = top.NumberOr("min_amplitude_lsb", false);
@@ -180,6 +184,7 @@ ReceiverConfig BuildReceiverConfig(const ReceiverFile& f, double fs) {
                             Num(fs) + " Hz");
   ReceiverConfig c;
   c.bank.window_samples = f.window_samples;
+  c.bank.taper_permille = static_cast<uint16_t>(std::lround(f.window_taper * 1000));
   c.bank.num_emitters = static_cast<uint8_t>(f.emitters.size());
   const double min_spacing = 2 * fs / f.window_samples;
   for (size_t k = 0; k < f.emitters.size(); ++k) {

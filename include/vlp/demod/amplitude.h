@@ -20,16 +20,15 @@ inline uint32_t MagnitudeShifted(const ChannelIq& z, int* shift) {
   return fixed::Isqrt64(i * i + q * q);
 }
 
-// Peak amplitude in LSB, Q8: round(2 |Z| 256 / (n scale)).
-inline uint32_t AmplitudeQ8(const ChannelIq& z, uint32_t n, uint32_t scale) {
-  if (n == 0 || scale == 0) return 0;
+// Peak amplitude in LSB, Q8: round(2 |Z| 256 / (W scale)), W the window's
+// weight sum (Q15). Window-rate IEEE double with + * / only: m << s is
+// exact in double, so every target rounds the same.
+inline uint32_t AmplitudeQ8(const ChannelIq& z, uint64_t weight_sum_q15, uint32_t scale) {
+  if (weight_sum_q15 == 0 || scale == 0) return 0;
   int s = 0;
-  const uint64_t m = MagnitudeShifted(z, &s);
-  // m << s <= 2^51; times 512 still below 2^63.
-  const uint64_t numerator = (m << s) * 512u;
-  const uint64_t denominator = uint64_t{n} * scale;
-  const uint64_t q8 = (numerator + denominator / 2) / denominator;
-  return q8 > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<uint32_t>(q8);
+  const double m = static_cast<double>(MagnitudeShifted(z, &s)) * static_cast<double>(uint64_t{1} << s);
+  const double q8 = m * 512.0 * 32768.0 / (static_cast<double>(weight_sum_q15) * scale) + 0.5;
+  return q8 >= 4294967295.0 ? 0xFFFFFFFFu : static_cast<uint32_t>(q8);
 }
 
 }  // namespace vlp::demod

@@ -26,6 +26,9 @@ struct BankConfig {
   // its offset register spans -2048..2047).
   int16_t clip_low = -32768;
   int16_t clip_high = 32767;
+  // Tukey taper of each window, as the tapered fraction in 1/1000 (both
+  // ends together); 0 = rectangular integrate-and-dump (window_taper.h).
+  uint16_t taper_permille = 0;
 };
 
 enum class ConfigStatus : uint8_t {
@@ -37,6 +40,7 @@ enum class ConfigStatus : uint8_t {
   kFrequencyAboveNyquist,  // word >= 2^31, i.e. f >= fs/2
   kFrequencyZero,
   kEmittersTooClose,       // closer than 2 fs / N: the window cannot separate them
+  kTaperTooLong,           // more than the whole window
 };
 
 constexpr const char* ConfigStatusText(ConfigStatus s) {
@@ -49,6 +53,7 @@ constexpr const char* ConfigStatusText(ConfigStatus s) {
     case ConfigStatus::kFrequencyAboveNyquist: return "emitter frequency at or above fs/2";
     case ConfigStatus::kFrequencyZero: return "emitter frequency is zero";
     case ConfigStatus::kEmittersTooClose: return "two emitters closer than 2*fs/N";
+    case ConfigStatus::kTaperTooLong: return "window taper above 1000 permille";
   }
   return "unknown";
 }
@@ -58,6 +63,7 @@ constexpr ConfigStatus Validate(const BankConfig& c) {
   if (c.num_emitters > kMaxEmitters) return ConfigStatus::kTooManyEmitters;
   if (c.window_samples < kMinWindowSamples) return ConfigStatus::kWindowTooShort;
   if (c.window_samples > kMaxWindowSamples) return ConfigStatus::kWindowTooLong;
+  if (c.taper_permille > 1000) return ConfigStatus::kTaperTooLong;
   // 2 fs / N as a frequency word: 2 * 2^32 / N.
   const uint64_t min_spacing = (uint64_t{2} << 32) / c.window_samples;
   for (size_t k = 0; k < c.num_emitters; ++k) {

@@ -26,6 +26,7 @@
 #include "vlp/demod/channel_stats.h"
 #include "vlp/demod/window_clock.h"
 #include "vlp/demod/window_result.h"
+#include "vlp/demod/window_taper.h"
 #include "vlp/fixed/fixed_math.h"
 #include "vlp/nco/nco.h"
 #include "vlp/ring/adc_frame.h"
@@ -43,6 +44,7 @@ class GoertzelBank {
   void Configure(const BankConfig& config) {
     config_ = config;
     clock_ = WindowClock(config.window_samples);
+    taper_ = WindowTaper(config.window_samples, config.taper_permille);
     const uint32_t low = static_cast<uint32_t>(-static_cast<int32_t>(config.clip_low));
     const uint32_t high = static_cast<uint32_t>(config.clip_high < 0 ? 0 : config.clip_high);
     // Samples beyond the rails are possible (they count as clipped), so the
@@ -68,10 +70,13 @@ class GoertzelBank {
   template <class Sink>
   void Process(const AdcFrame* frames, size_t n, Sink&& sink) {
     while (n > 0) {
+      const uint32_t position = clock_.position();
       const uint32_t len = static_cast<uint32_t>(
-          Min3(n, clock_.remaining(), kChunkFrames - chunk_position_));
+          Min3(n < clock_.remaining() ? n : clock_.remaining(), kChunkFrames - chunk_position_,
+               taper_.next_boundary(position) - position));
       if (chunk_position_ == 0) chunk_start_ = static_cast<uint32_t>(clock_.now());
-      Resonate(frames, len);
+      PrepareInput(frames, len, position);
+      Resonate(len);
       chunk_position_ += len;
       clipped_ += AccumulateChannelStats(frames, len, config_.clip_low, config_.clip_high, stats_);
       clock_.Advance(len, true);
@@ -100,13 +105,29 @@ class GoertzelBank {
     return m < c ? m : c;
   }
 
+  // The resonators' input for len frames (all tapered or none): held at
+  // the rails, weighted by the taper, in Q(F).
+  void PrepareInput(const AdcFrame* frames, uint32_t len, uint32_t position) {
+    const int shift = input_shift_;
+    const bool tapered = taper_.tapered(position);
+    for (uint32_t t = 0; t < len; ++t) {
+      const int32_t w = tapered ? taper_.WeightQ15(position + t) : WindowTaper::kUnitWeightQ15;
+      weight_sum_q15_ += static_cast<uint32_t>(w);
+      for (size_t c = 0; c < kChannels; ++c) {
+        int32_t v = frames[t].ch[c];
+        v = v < config_.clip_low ? config_.clip_low : (v > config_.clip_high ? config_.clip_high : v);
+        input_[t][c] = tapered ? static_cast<int32_t>((int64_t{v} * w * (int64_t{1} << shift) + (1 << 14)) >> 15)
+                               : v * (1 << shift);
+      }
+    }
+  }
+
   // Eight lanes (two emitters x four channels) advance together, their
   // state in locals: independent chains, and a fixed-width inner loop that
   // compilers vectorise (the lane count is padded to a multiple of 8).
-  void Resonate(const AdcFrame* frames, uint32_t len) {
+  void Resonate(uint32_t len) {
     constexpr size_t kGroup = 2 * kChannels;
     const size_t lanes = size_t{config_.num_emitters} * kChannels;
-    const int shift = input_shift_;
     for (size_t g = 0; g < lanes; g += kGroup) {
       int32_t s1[kGroup], s2[kGroup], coefficient[kGroup];
       for (size_t l = 0; l < kGroup; ++l) {
@@ -115,18 +136,10 @@ class GoertzelBank {
         coefficient[l] = two_cos_q30_[g + l];
       }
       for (uint32_t t = 0; t < len; ++t) {
-        // Samples beyond the rails (counted as clipped) are held at the rail:
-        // the state's headroom is sized for the rails.
-        int32_t x[kGroup];
-        for (size_t l = 0; l < kGroup; ++l) {
-          int32_t v = frames[t].ch[l % kChannels];
-          v = v < config_.clip_low ? config_.clip_low : (v > config_.clip_high ? config_.clip_high : v);
-          x[l] = v * (1 << shift);
-        }
         for (size_t l = 0; l < kGroup; ++l) {
           const int32_t feedback = static_cast<int32_t>(
               (static_cast<int64_t>(coefficient[l]) * s1[l] + (int64_t{1} << 29)) >> 30);
-          const int32_t s = x[l] + feedback - s2[l];
+          const int32_t s = input_[t][l % kChannels] + feedback - s2[l];
           s2[l] = s1[l];
           s1[l] = s;
         }
@@ -168,13 +181,13 @@ class GoertzelBank {
     r.missing_samples = clock_.missing();
     r.clipped_samples = clipped_;
     r.reference_scale = reference_scale();
+    r.weight_sum_q15 = weight_sum_q15_;
     r.num_emitters = config_.num_emitters;
-    const uint32_t n_eff = r.effective_samples();
     for (size_t k = 0; k < config_.num_emitters; ++k) {
       r.emitter[k].id = config_.emitter[k].id;
       for (size_t c = 0; c < kChannels; ++c) {
         r.emitter[k].channel[c] = acc_[k][c];
-        r.emitter[k].amplitude_q8[c] = AmplitudeQ8(acc_[k][c], n_eff, r.reference_scale);
+        r.emitter[k].amplitude_q8[c] = AmplitudeQ8(acc_[k][c], r.weight_sum_q15, r.reference_scale);
       }
     }
     for (size_t c = 0; c < kChannels; ++c) r.stats[c] = stats_[c];
@@ -191,10 +204,14 @@ class GoertzelBank {
     for (auto& s : stats_) s = ChannelStats{};
     clipped_ = 0;
     chunk_position_ = 0;
+    weight_sum_q15_ = 0;
   }
 
   BankConfig config_{};
   WindowClock clock_{};
+  WindowTaper taper_{};
+  uint64_t weight_sum_q15_ = 0;
+  int32_t input_[kChunkFrames][kChannels] = {};
   int input_shift_ = 5;
   int32_t cos_q30_[kMaxEmitters] = {};
   int32_t sin_q30_[kMaxEmitters] = {};

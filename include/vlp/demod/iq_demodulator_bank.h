@@ -23,6 +23,7 @@
 #include "vlp/demod/mix_kernel.h"
 #include "vlp/demod/window_clock.h"
 #include "vlp/demod/window_result.h"
+#include "vlp/demod/window_taper.h"
 #include "vlp/fixed/fixed_math.h"
 #include "vlp/nco/nco.h"
 #include "vlp/ring/adc_frame.h"
@@ -42,6 +43,7 @@ class BasicIqDemodulatorBank {
   void Configure(const BankConfig& config) {
     config_ = config;
     clock_ = WindowClock(config.window_samples);
+    taper_ = WindowTaper(config.window_samples, config.taper_permille);
     for (size_t k = 0; k < config_.num_emitters; ++k) {
       nco::Nco nco(config_.emitter[k].frequency_word);
       for (uint32_t u = 0; u < kChunkFrames; ++u) {
@@ -62,9 +64,11 @@ class BasicIqDemodulatorBank {
   template <class Sink>
   void Process(const AdcFrame* frames, size_t n, Sink&& sink) {
     while (n > 0) {
+      const uint32_t position = clock_.position();
       const uint32_t len = static_cast<uint32_t>(
-          Min3(n, clock_.remaining(), kChunkFrames - chunk_position_));
-      MixIntoChunk(frames, len);
+          Min3(n < clock_.remaining() ? n : clock_.remaining(), kChunkFrames - chunk_position_,
+               taper_.next_boundary(position) - position));
+      MixIntoChunk(frames, len, position);
       clipped_ += AccumulateChannelStats(frames, len, config_.clip_low, config_.clip_high, stats_);
       clock_.Advance(len, true);
       frames += len;
@@ -92,12 +96,23 @@ class BasicIqDemodulatorBank {
     return m < c ? m : c;
   }
 
-  // Mixes len samples into the open chunk's partial sums (reference tables
-  // from the chunk's current position).
-  void MixIntoChunk(const AdcFrame* frames, uint32_t len) {
+  // Mixes len samples (all tapered or none, from window position
+  // `position`) into the open chunk's partial sums, with the reference
+  // tables from the chunk's current position.
+  void MixIntoChunk(const AdcFrame* frames, uint32_t len, uint32_t position) {
     if (chunk_position_ == 0) chunk_start_ = static_cast<uint32_t>(clock_.now());
-    for (uint32_t u = 0; u < len; ++u) {
-      for (size_t c = 0; c < kChannels; ++c) samples_[c][u] = frames[u].ch[c];
+    if (taper_.tapered(position)) {
+      for (uint32_t u = 0; u < len; ++u) {
+        const int32_t w = taper_.WeightQ15(position + u);
+        weight_sum_q15_ += static_cast<uint32_t>(w);
+        for (size_t c = 0; c < kChannels; ++c)
+          samples_[c][u] = static_cast<int16_t>((frames[u].ch[c] * w + (1 << 14)) >> 15);
+      }
+    } else {
+      weight_sum_q15_ += uint64_t{len} * WindowTaper::kUnitWeightQ15;
+      for (uint32_t u = 0; u < len; ++u) {
+        for (size_t c = 0; c < kChannels; ++c) samples_[c][u] = frames[u].ch[c];
+      }
     }
     for (size_t k = 0; k < config_.num_emitters; ++k) {
       for (size_t c = 0; c < kChannels; ++c) {
@@ -137,13 +152,13 @@ class BasicIqDemodulatorBank {
     r.missing_samples = clock_.missing();
     r.clipped_samples = clipped_;
     r.reference_scale = kReferenceScale;
+    r.weight_sum_q15 = weight_sum_q15_;
     r.num_emitters = config_.num_emitters;
-    const uint32_t n_eff = r.effective_samples();
     for (size_t k = 0; k < config_.num_emitters; ++k) {
       r.emitter[k].id = config_.emitter[k].id;
       for (size_t c = 0; c < kChannels; ++c) {
         r.emitter[k].channel[c] = acc_[k][c];
-        r.emitter[k].amplitude_q8[c] = AmplitudeQ8(acc_[k][c], n_eff, kReferenceScale);
+        r.emitter[k].amplitude_q8[c] = AmplitudeQ8(acc_[k][c], r.weight_sum_q15, kReferenceScale);
       }
     }
     for (size_t c = 0; c < kChannels; ++c) r.stats[c] = stats_[c];
@@ -160,10 +175,13 @@ class BasicIqDemodulatorBank {
       for (auto& z : e) z = ChannelIq{};
     for (auto& s : stats_) s = ChannelStats{};
     clipped_ = 0;
+    weight_sum_q15_ = 0;
   }
 
   BankConfig config_{};
   WindowClock clock_{};
+  WindowTaper taper_{};
+  uint64_t weight_sum_q15_ = 0;
   int16_t ref_cos_[kMaxEmitters][kChunkFrames] = {};
   int16_t ref_sin_[kMaxEmitters][kChunkFrames] = {};
   int16_t samples_[kChannels][kChunkFrames] = {};

@@ -18,11 +18,11 @@ inline constexpr int16_t kSnrFloorCb = -9999;
 inline constexpr int16_t kSnrCeilingCb = 20000;
 
 // Tone power (LSB^2) of an emitter over the four channels: sum A_c^2 / 2
-// with A_c = 2 |Z_c| / (n scale), from the full-precision sums (|i|, |q| <
+// with A_c = 2 |Z_c| / (W scale), from the full-precision sums (|i|, |q| <
 // 2^50 convert to double exactly; Q8 amplitudes would be too coarse for a
 // residual at 60 dB).
-inline double TonePower(const demod::EmitterIq& e, uint32_t n, uint32_t scale) {
-  const double norm = static_cast<double>(n) * scale;
+inline double TonePower(const demod::EmitterIq& e, double weight_sum, uint32_t scale) {
+  const double norm = weight_sum * scale;
   double p = 0;
   for (size_t c = 0; c < kChannels; ++c) {
     const double i = static_cast<double>(e.channel[c].i) / norm;
@@ -41,8 +41,8 @@ inline int16_t SnrCentiDb(const demod::WindowResult& r, size_t k) {
     variance += static_cast<double>(r.stats[c].sum_sq) / n - mean * mean;
   }
   double tones = 0;
-  for (size_t j = 0; j < r.num_emitters; ++j) tones += TonePower(r.emitter[j], n, r.reference_scale);
-  const double signal = TonePower(r.emitter[k], n, r.reference_scale);
+  for (size_t j = 0; j < r.num_emitters; ++j) tones += TonePower(r.emitter[j], r.weight_sum(), r.reference_scale);
+  const double signal = TonePower(r.emitter[k], r.weight_sum(), r.reference_scale);
   // The noise left after the tones are removed; floor at the ADC's own
   // quantisation noise (1/12 LSB^2 per channel) so that a clean simulated
   // tone gives a finite number.

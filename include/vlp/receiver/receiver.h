@@ -40,7 +40,6 @@ inline Measurement MakeMeasurement(const demod::WindowResult& r, const ReceiverC
   uint16_t window_flags = 0;
   if (r.clipped_samples > 0) window_flags |= kFlagClipped;
   if (r.missing_samples > 0) window_flags |= kFlagOverrun;
-  const uint32_t n_eff = r.effective_samples();
   for (size_t k = 0; k < r.num_emitters; ++k) {
     const demod::EmitterIq& e = r.emitter[k];
     EmitterMeasurement& out = m.emitter[k];
@@ -55,7 +54,7 @@ inline Measurement MakeMeasurement(const demod::WindowResult& r, const ReceiverC
       total.i += z.i;
       total.q += z.q;
     }
-    out.amplitude_q8 = demod::AmplitudeQ8(total, n_eff, r.reference_scale);
+    out.amplitude_q8 = demod::AmplitudeQ8(total, r.weight_sum_q15, r.reference_scale);
     out.snr_cb = impact::SnrCentiDb(r, k);
     uint16_t flags = window_flags;
     if (!p.valid) flags |= kFlagInvalid;

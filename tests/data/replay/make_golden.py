@@ -93,6 +93,7 @@ def main():
     with open(os.path.join(HERE, "golden_3emitters.toml"), "w") as f:
         f.write("# receiver.toml for golden_3emitters.wav (make_golden.py)\n")
         f.write(f"sample_rate_hz = {FS}\nwindow_samples = {N}\nmethod = \"iq\"\n")
+        f.write("window_taper = 0.0  # the reference below is rectangular (the paper's integrate-and-dump)\n")
         f.write("[adc]\nbits = 12\n[psd]\nlength_x_mm = 9.0\nlength_y_mm = 9.0\n")
         for eid, freq, _, _, _ in EMITTERS:
             f.write(f"[[emitter]]\nid = {eid}\nfrequency_hz = {freq:g}\n")

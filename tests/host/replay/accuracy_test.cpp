@@ -7,14 +7,15 @@
 // Two LS references, both joint fits per window and channel of a constant
 // plus a cosine and sine per emitter, then the same coherent estimator and
 // eqs. (1)-(2):
-//   nominal — at the configured frequencies (what the receiver knows). The
-//             methods must stay within 1.1x of it: asserted.
-//   oracle  — at each emitter's TRUE frequency (clock offset included). At
-//             long windows and high SNR the tens-of-ppm offsets make the
-//             neighbours leak into every fixed-frequency projection (iq,
-//             goertzel and fft alike) and the oracle wins by up to ~7x: printed,
-//             not asserted (see the replay report / issue note for the fix:
-//             per-emitter frequency tracking from the window-to-window phase).
+//   nominal — at the configured frequencies (what the receiver knows).
+//   oracle  — at each emitter's TRUE frequency (clock offset included).
+// With a rectangular window the tens-of-ppm offsets make the neighbours
+// leak into every fixed-frequency projection (0.3 um floor; fft, which stays
+// rectangular like the paper, sits there: asserted within 1.1x of the
+// nominal fit). The fixed-point banks run with receiver.toml's default
+// 10 % Tukey taper (include/vlp/demod/window_taper.h), which removes that
+// leakage and the flicker's: iq and goertzel are asserted within 1.1x of the
+// oracle fit everywhere (they beat it where its rectangular window leaks).
 // Error = RMS over windows and emitters of the distance to the true impact
 // point.
 #include <gtest/gtest.h>
@@ -100,6 +101,7 @@ Result RunScenario(const Scenario& s) {
   ReceiverConfig rc;
   rc.bank.window_samples = n;
   rc.bank.num_emitters = kK;
+  rc.bank.taper_permille = 100;  // receiver.toml's default window_taper = 0.1
   dsp::HostBankConfig hc;
   hc.sample_rate_hz = kFs;
   hc.window_samples = n;
@@ -183,12 +185,9 @@ TEST(ReplayAccuracy, WithinTenPercentOfTheLeastSquaresFit) {
                   r.oracle * 1e3, r.nominal * 1e3, r.iq * 1e3, r.goertzel * 1e3, r.fft * 1e3, r.iq / r.nominal,
                   r.goertzel / r.nominal, r.fft / r.nominal, r.iq / r.oracle, r.goertzel / r.oracle,
                   r.fft / r.oracle);
-      EXPECT_LE(r.iq, 1.1 * r.nominal) << "iq, N " << n << ", SNR " << snr;
-      EXPECT_LE(r.goertzel, 1.1 * r.nominal) << "goertzel, N " << n << ", SNR " << snr;
+      EXPECT_LE(r.iq, 1.1 * r.oracle) << "iq, N " << n << ", SNR " << snr;
+      EXPECT_LE(r.goertzel, 1.1 * r.oracle) << "goertzel, N " << n << ", SNR " << snr;
       EXPECT_LE(r.fft, 1.1 * r.nominal) << "fft, N " << n << ", SNR " << snr;
-      // Where the clock offsets do not dominate (short windows), also
-      // within 1.1x of the oracle.
-      if (n <= 1000) EXPECT_LE(r.iq, 1.1 * r.oracle) << "iq vs oracle, N " << n << ", SNR " << snr;
     }
   }
 }

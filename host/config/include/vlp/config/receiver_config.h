@@ -3,6 +3,7 @@
 //   sample_rate_hz = 1000000   # optional; must match the capture if given
 //   window_samples = 10000
 //   method = "iq"              # iq | goertzel | fft | bpf
+//   window_taper = 0.1         # optional: Tukey taper of iq/goertzel windows (0 = rectangular)
 //   impact_estimator = "coherent"   # optional: coherent | magnitude
 //   min_snr_db = 10            # optional: below -> flag low_signal
 //   min_amplitude_lsb = 2.0    # optional: below -> flag low_signal
@@ -41,6 +42,7 @@ struct ReceiverFile {
   std::optional<double> sample_rate_hz;
   uint32_t window_samples = 0;
   Method method = Method::kIq;
+  double window_taper = 0.1;  // iq and goertzel only; fft and bpf stay rectangular
   impact::Estimator estimator = impact::Estimator::kCoherent;
   double length_x_mm = 0;
   double length_y_mm = 0;
