@@ -1,11 +1,12 @@
 # `vlp reproduce <name>`: each paper's reproductions live in their own folder
 # (seed000/: multiple-access paper, seed003/: weak-calibration paper) as OBJECT
-# libraries vlp_reproduce_<folder> that register into vlp/common/reproduction_registry.h.
+# libraries vlp_reproduce_<folder> that register into
+# vlp/common/reproduction_registry.h. OBJECT libraries pass their objects only
+# to a direct dependent, so host/cli links each of them into `vlp` itself.
 add_library(vlp_reproduce_command OBJECT command.cpp)
 target_link_libraries(vlp_reproduce_command PUBLIC vlp_common)
 foreach(part IN ITEMS seed000 seed002 seed003)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
-    target_link_libraries(vlp_reproduce_command PUBLIC vlp_reproduce_${part})
   endif()
 endforeach()

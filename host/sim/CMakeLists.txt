@@ -1,0 +1,11 @@
+# Simulation: scenario (TOML) -> PSD anode signals (WAV) + ground truth.
+add_library(vlp_sim gaussian_noise.cpp noise_level.cpp adc.cpp emitter.cpp channel.cpp scenario.cpp simulator.cpp)
+target_include_directories(vlp_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_features(vlp_sim PUBLIC cxx_std_17)
+target_link_libraries(vlp_sim PUBLIC vlp_common vlp_geometry vlp_cdma PRIVATE tomlplusplus::tomlplusplus)
+
+# `vlp simulate`: needs the WAV writer of host/capture.
+if(TARGET vlp_capture)
+  add_library(vlp_simulate_command OBJECT simulate_command.cpp)
+  target_link_libraries(vlp_simulate_command PUBLIC vlp_sim vlp_capture vlp_common)
+endif()

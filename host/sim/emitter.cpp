@@ -1,0 +1,44 @@
+#include "vlp/sim/emitter.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "vlp/cdma/bpsk.h"
+#include "vlp/common/error.h"
+
+namespace vlp::sim {
+
+std::array<double, 3> Normalized(const std::array<double, 3>& v) {
+  const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  return {v[0] / n, v[1] / n, v[2] / n};
+}
+
+double AngleBetweenRad(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  const auto ua = Normalized(a), ub = Normalized(b);
+  const double c = ua[0] * ub[0] + ua[1] * ub[1] + ua[2] * ub[2];
+  return std::acos(std::clamp(c, -1.0, 1.0));
+}
+
+EmitterWaveform::EmitterWaveform(const Emitter& e, uint64_t seed)
+    : e_(e), jitter_(seed, Mix64(0x6A177E5ull + static_cast<uint64_t>(e.id))) {
+  if (e.modulation == Modulation::kKasami) {
+    const auto set = cdma::KasamiSmallSet(e.kasami_bits);
+    if (e.kasami_index < 0 || e.kasami_index >= static_cast<int>(set.size())) {
+      throw vlp::Error("emitter " + std::to_string(e.id),
+                       "kasami_index out of range 0.." + std::to_string(set.size() - 1));
+    }
+    chips_ = set[static_cast<size_t>(e.kasami_index)];
+  }
+}
+
+double EmitterWaveform::Value(double t_s, uint64_t index) const {
+  double t = t_s * (1.0 + e_.clock_ppm * 1e-6) + e_.delay_s;
+  if (e_.jitter_rms_s > 0.0) t += e_.jitter_rms_s * jitter_(index);
+  if (e_.modulation == Modulation::kKasami) return cdma::BpskValue(chips_, e_.frequency_hz, t);
+  const double phase = 2.0 * M_PI * std::fmod(e_.frequency_hz * t, 1.0);
+  double w = std::sin(phase);
+  for (const auto& h : e_.harmonics) w += h.relative_amplitude * std::sin(h.order * phase);
+  return w;
+}
+
+}  // namespace vlp::sim

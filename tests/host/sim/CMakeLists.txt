@@ -1,0 +1,9 @@
+vlp_add_gtest(sim_tests SOURCES models_test.cpp scenario_test.cpp LIBS vlp_sim)
+target_compile_definitions(sim_tests PRIVATE VLP_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+
+# simulate -> replay round trip through the `vlp` command (needs `vlp replay`).
+if(TARGET vlp_simulate_command AND TARGET vlp_replay_command)
+  vlp_add_gtest(sim_round_trip_tests SOURCES round_trip_test.cpp LIBS vlp_common)
+  target_compile_definitions(sim_round_trip_tests PRIVATE VLP_EXE="$<TARGET_FILE:vlp>")
+  add_dependencies(sim_round_trip_tests vlp)
+endif()
