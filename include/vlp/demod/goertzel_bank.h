@@ -33,13 +33,49 @@
 
 namespace vlp::demod {
 
-class GoertzelBank {
+// One Goertzel step for every lane (lane = emitter * 4 + channel), over len
+// samples: s = input[t][lane % 4] + round(coefficient * s1 / 2^30) - s2.
+// The interface BasicGoertzelBank is templated on; a faster kernel (host
+// SIMD, MCU assembly) must give the same bits (tests/core/demod).
+struct PortableResonatorKernel {
+  static void Run(const int32_t (*input)[kChannels], uint32_t len, const int32_t* coefficient,
+                  int32_t* s1_state, int32_t* s2_state, size_t lanes) {
+    // Eight lanes (two emitters x four channels) advance together, their
+    // state in locals: independent chains, and a fixed-width inner loop that
+    // compilers vectorise (callers pad the lane arrays to a multiple of 8).
+    constexpr size_t kGroup = 2 * kChannels;
+    for (size_t g = 0; g < lanes; g += kGroup) {
+      int32_t s1[kGroup], s2[kGroup], c[kGroup];
+      for (size_t l = 0; l < kGroup; ++l) {
+        s1[l] = s1_state[g + l];
+        s2[l] = s2_state[g + l];
+        c[l] = coefficient[g + l];
+      }
+      for (uint32_t t = 0; t < len; ++t) {
+        for (size_t l = 0; l < kGroup; ++l) {
+          const int32_t feedback =
+              static_cast<int32_t>((static_cast<int64_t>(c[l]) * s1[l] + (int64_t{1} << 29)) >> 30);
+          const int32_t s = input[t][l % kChannels] + feedback - s2[l];
+          s2[l] = s1[l];
+          s1[l] = s;
+        }
+      }
+      for (size_t l = 0; l < kGroup; ++l) {
+        s1_state[g + l] = s1[l];
+        s2_state[g + l] = s2[l];
+      }
+    }
+  }
+};
+
+template <class ResonatorKernel>
+class BasicGoertzelBank {
  public:
   static constexpr uint32_t kChunkFrames = 32;
   static constexpr size_t kLanes = kMaxEmitters * kChannels;
 
-  GoertzelBank() = default;
-  explicit GoertzelBank(const BankConfig& config) { Configure(config); }
+  BasicGoertzelBank() = default;
+  explicit BasicGoertzelBank(const BankConfig& config) { Configure(config); }
 
   void Configure(const BankConfig& config) {
     config_ = config;
@@ -122,33 +158,8 @@ class GoertzelBank {
     }
   }
 
-  // Eight lanes (two emitters x four channels) advance together, their
-  // state in locals: independent chains, and a fixed-width inner loop that
-  // compilers vectorise (the lane count is padded to a multiple of 8).
   void Resonate(uint32_t len) {
-    constexpr size_t kGroup = 2 * kChannels;
-    const size_t lanes = size_t{config_.num_emitters} * kChannels;
-    for (size_t g = 0; g < lanes; g += kGroup) {
-      int32_t s1[kGroup], s2[kGroup], coefficient[kGroup];
-      for (size_t l = 0; l < kGroup; ++l) {
-        s1[l] = s1_[g + l];
-        s2[l] = s2_[g + l];
-        coefficient[l] = two_cos_q30_[g + l];
-      }
-      for (uint32_t t = 0; t < len; ++t) {
-        for (size_t l = 0; l < kGroup; ++l) {
-          const int32_t feedback = static_cast<int32_t>(
-              (static_cast<int64_t>(coefficient[l]) * s1[l] + (int64_t{1} << 29)) >> 30);
-          const int32_t s = input_[t][l % kChannels] + feedback - s2[l];
-          s2[l] = s1[l];
-          s1[l] = s;
-        }
-      }
-      for (size_t l = 0; l < kGroup; ++l) {
-        s1_[g + l] = s1[l];
-        s2_[g + l] = s2[l];
-      }
-    }
+    ResonatorKernel::Run(input_, len, two_cos_q30_, s1_, s2_, size_t{config_.num_emitters} * kChannels);
   }
 
   // Z += (s1 - e^{-jw} s2) e^{-jw(t0 + L - 1)} for every lane; restart.
@@ -224,5 +235,9 @@ class GoertzelBank {
   ChannelStats stats_[kChannels] = {};
   uint32_t clipped_ = 0;
 };
+
+// The bank with the portable kernel (what the firmware and, unless it picks
+// a SIMD kernel, the host replay run).
+using GoertzelBank = BasicGoertzelBank<PortableResonatorKernel>;
 
 }  // namespace vlp::demod
