@@ -1,0 +1,147 @@
+// What the IQ and Goertzel banks share: windows aligned to absolute time,
+// chunks aligned to the window start (so any split of the stream into
+// blocks gives the same bits), the taper, per-channel statistics, clip
+// counting, overrun skips, and the WindowResult handed to the sink.
+//
+// A bank derives from ChunkedWindowBank<Bank, kChunkFrames> (CRTP) and
+// provides:
+//   void MixSegment(const AdcFrame* frames, uint32_t len, const int32_t* weights,
+//                   uint32_t chunk_position);
+//       add len frames to the open chunk; weights[u] (Q15) when the segment is
+//       tapered, nullptr when every weight is 1;
+//   void CloseChunk(uint32_t chunk_start, uint32_t chunk_length);
+//       add the chunk's contribution to window_sums() and restart the chunk;
+//   uint32_t reference_scale() const;   see WindowResult
+#pragma once
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "vlp/demod/amplitude.h"
+#include "vlp/demod/bank_config.h"
+#include "vlp/demod/channel_stats.h"
+#include "vlp/demod/window_clock.h"
+#include "vlp/demod/window_result.h"
+#include "vlp/demod/window_taper.h"
+#include "vlp/ring/adc_frame.h"
+
+namespace vlp::demod {
+
+template <class Bank, uint32_t kChunk>
+class ChunkedWindowBank {
+ public:
+  static constexpr uint32_t kChunkFrames = kChunk;
+
+  const BankConfig& config() const { return config_; }
+  const WindowClock& clock() const { return clock_; }
+
+  // Consumes n frames; calls sink(const WindowResult&) at each window end.
+  template <class Sink>
+  void Process(const AdcFrame* frames, size_t n, Sink&& sink) {
+    while (n > 0) {
+      // A segment stays inside one window, one chunk and one taper zone.
+      const uint32_t position = clock_.position();
+      uint32_t len = kChunk - chunk_position_;
+      if (n < len) len = static_cast<uint32_t>(n);
+      if (clock_.remaining() < len) len = clock_.remaining();
+      if (taper_.next_boundary(position) - position < len) len = taper_.next_boundary(position) - position;
+      if (chunk_position_ == 0) chunk_start_ = static_cast<uint32_t>(clock_.now());
+      const int32_t* weights = nullptr;
+      if (taper_.tapered(position)) {
+        for (uint32_t u = 0; u < len; ++u) {
+          weights_[u] = taper_.WeightQ15(position + u);
+          weight_sum_q15_ += static_cast<uint32_t>(weights_[u]);
+        }
+        weights = weights_;
+      } else {
+        weight_sum_q15_ += uint64_t{len} * WindowTaper::kUnitWeightQ15;
+      }
+      bank().MixSegment(frames, len, weights, chunk_position_);
+      chunk_position_ += len;
+      clipped_ += AccumulateChannelStats(frames, len, config_.clip_low, config_.clip_high, stats_);
+      clock_.Advance(len, true);
+      frames += len;
+      n -= len;
+      if (chunk_position_ == kChunk || clock_.window_complete()) CloseOpenChunk();
+      if (clock_.window_complete()) EmitWindow(sink);
+    }
+  }
+
+  // n frames were lost (overrun): time moves on, their windows are short.
+  template <class Sink>
+  void Skip(uint64_t n, Sink&& sink) {
+    CloseOpenChunk();
+    while (n > 0) {
+      const uint32_t len = static_cast<uint32_t>(n < clock_.remaining() ? n : clock_.remaining());
+      clock_.Advance(len, false);
+      n -= len;
+      if (clock_.window_complete()) EmitWindow(sink);
+    }
+  }
+
+ protected:
+  void ConfigureWindows(const BankConfig& config) {
+    config_ = config;
+    clock_ = WindowClock(config.window_samples);
+    taper_ = WindowTaper(config.window_samples, config.taper_permille);
+    ClearWindow();
+  }
+
+  // The window's complex sums Z, per emitter and channel.
+  ChannelIq (&window_sums())[kMaxEmitters][kChannels] { return sums_; }
+
+ private:
+  Bank& bank() { return static_cast<Bank&>(*this); }
+
+  void CloseOpenChunk() {
+    if (chunk_position_ == 0) return;
+    bank().CloseChunk(chunk_start_, chunk_position_);
+    chunk_position_ = 0;
+  }
+
+  template <class Sink>
+  void EmitWindow(Sink& sink) {
+    WindowResult r;
+    r.window_samples = clock_.window_samples();
+    r.first_sample = clock_.window_start();
+    r.window_index = static_cast<uint32_t>(r.first_sample / r.window_samples);
+    r.missing_samples = clock_.missing();
+    r.clipped_samples = clipped_;
+    r.reference_scale = bank().reference_scale();
+    r.weight_sum_q15 = weight_sum_q15_;
+    r.num_emitters = config_.num_emitters;
+    for (size_t k = 0; k < config_.num_emitters; ++k) {
+      r.emitter[k].id = config_.emitter[k].id;
+      for (size_t c = 0; c < kChannels; ++c) {
+        r.emitter[k].channel[c] = sums_[k][c];
+        r.emitter[k].amplitude_q8[c] = AmplitudeQ8(sums_[k][c], r.weight_sum_q15, r.reference_scale);
+      }
+    }
+    for (size_t c = 0; c < kChannels; ++c) r.stats[c] = stats_[c];
+    sink(static_cast<const WindowResult&>(r));
+    clock_.StartNextWindow();
+    ClearWindow();
+  }
+
+  void ClearWindow() {
+    for (auto& e : sums_)
+      for (auto& z : e) z = ChannelIq{};
+    for (auto& s : stats_) s = ChannelStats{};
+    clipped_ = 0;
+    weight_sum_q15_ = 0;
+    chunk_position_ = 0;
+  }
+
+  BankConfig config_{};
+  WindowClock clock_{};
+  WindowTaper taper_{};
+  ChannelIq sums_[kMaxEmitters][kChannels] = {};
+  ChannelStats stats_[kChannels] = {};
+  int32_t weights_[kChunk] = {};
+  uint64_t weight_sum_q15_ = 0;
+  uint32_t clipped_ = 0;
+  uint32_t chunk_position_ = 0;  // samples in the open chunk
+  uint32_t chunk_start_ = 0;     // its first sample (low 32 bits of the index)
+};
+
+}  // namespace vlp::demod
