@@ -109,17 +109,22 @@ class BasicGoertzelBank
   void MixSegment(const AdcFrame* frames, uint32_t len, const int32_t* weights,
                   uint32_t /*chunk_position*/) {
     const int shift = input_shift_;
-    for (uint32_t t = 0; t < len; ++t) {
-      for (size_t c = 0; c < kChannels; ++c) {
-        int32_t v = frames[t].ch[c];
-        v = v < clip_low_ ? clip_low_ : (v > clip_high_ ? clip_high_ : v);
-        input_[t][c] = weights != nullptr
-                           ? static_cast<int32_t>((int64_t{v} * weights[t] * (int64_t{1} << shift) + (1 << 14)) >> 15)
-                           : v * (1 << shift);
+    if (weights != nullptr) {
+      for (uint32_t t = 0; t < len; ++t) {
+        for (size_t c = 0; c < kChannels; ++c) {
+          const int64_t v = Clamp(frames[t].ch[c]);
+          input_[t][c] = static_cast<int32_t>((v * weights[t] * (int64_t{1} << shift) + (1 << 14)) >> 15);
+        }
+      }
+    } else {
+      for (uint32_t t = 0; t < len; ++t) {
+        for (size_t c = 0; c < kChannels; ++c) input_[t][c] = Clamp(frames[t].ch[c]) * (1 << shift);
       }
     }
     ResonatorKernel::Run(input_, len, two_cos_q30_, s1_, s2_, num_emitters_ * kChannels);
   }
+
+  int32_t Clamp(int32_t v) const { return v < clip_low_ ? clip_low_ : (v > clip_high_ ? clip_high_ : v); }
 
   // Z += (s1 - e^{-jw} s2) e^{-jw(t0 + L - 1)} for every lane; restart.
   void CloseChunk(uint32_t chunk_start, uint32_t chunk_length) {
