@@ -44,8 +44,10 @@ function(vlp_add_fuzzer name)
   add_dependencies(fuzzers ${name})
 endfunction()
 
+# ctest runs the host tests and, in cross builds, the board's QEMU tests.
+enable_testing()
+
 if(VLP_BUILD_HOST)
-  enable_testing()
   find_package(Eigen3 3.3 REQUIRED NO_MODULE)
   find_package(Ceres REQUIRED)
   find_package(GTest REQUIRED)

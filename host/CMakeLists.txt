@@ -6,12 +6,14 @@ set(VLP_HOST_MODULES
   capture     # WAV / raw capture readers and writers
   config      # receiver.toml parsing
   dsp         # host-only discrimination: FFT, band-pass + RMS
+  kernels     # host SIMD kernels for the fixed-point banks (runtime dispatch)
   geometry    # lens, distortion, PSD and pose models (templated, Ceres-ready)
   sim         # scenario -> capture + truth
   cdma        # Kasami BPSK, correlation, PIC
   replay      # capture -> per-window impact points
   calib       # weak calibration with Ceres
   locate      # positioning from impact points
+  decode      # measurement frames (UART/CAN) -> replay CSV
   reproduce   # paper table reproductions
   cli         # the `vlp` command
 )

@@ -1,6 +1,7 @@
 #include "vlp/calib/toml_reading.h"
 
 #include <cmath>
+#include <fstream>
 
 #include "vlp/common/error.h"
 
@@ -14,6 +15,7 @@ std::string Where(const std::string& section, const std::string& key) {
 }  // namespace
 
 toml::table ParseTomlFile(const std::string& path) {
+  if (!std::ifstream(path)) throw Error(path, "cannot open file");
   try {
     return toml::parse_file(path);
   } catch (const toml::parse_error& e) {

@@ -1,4 +1,6 @@
-add_library(vlp_common INTERFACE)
-target_include_directories(vlp_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_compile_features(vlp_common INTERFACE cxx_std_17)
-target_link_libraries(vlp_common INTERFACE CLI11::CLI11)
+# Small host helpers every module may use: errors, the subcommand registry,
+# the CSV table reader of the toolkit's own files.
+add_library(vlp_common STATIC csv_table.cpp)
+target_include_directories(vlp_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_features(vlp_common PUBLIC cxx_std_17)
+target_link_libraries(vlp_common PUBLIC CLI11::CLI11)

@@ -11,6 +11,7 @@ namespace vlp::locate {
 namespace {
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+constexpr double kPi = 3.14159265358979323846;
 
 Fix Failure(std::string why, int emitters) {
   Fix fix;
@@ -60,10 +61,11 @@ Fix Refine(const ReceiverModel& model, const EmitterObservation* obs, int n, dou
   const Functor functor(model, obs, n, fixed_z, fixed_yaw);
   ceres::TinySolverAutoDiffFunction<Functor, R, P> cost(functor);
   ceres::TinySolver<ceres::TinySolverAutoDiffFunction<Functor, R, P>> solver;
-  solver.options.max_num_iterations = 30;
+  solver.options.max_num_iterations = P == 6 ? 200 : 50;
   solver.options.gradient_tolerance = 1e-16;
   solver.options.parameter_tolerance = 1e-12;
   solver.options.function_tolerance = 1e-14;
+  solver.options.cost_threshold = 1e-24;  // mm^2: well below any real impact noise
   solver.Solve(cost, &x);
 
   Eigen::Matrix<double, R, 1> r(2 * n);
@@ -76,6 +78,7 @@ Fix Refine(const ReceiverModel& model, const EmitterObservation* obs, int n, dou
   fix.emitters_used = n;
   fix.free_parameters = P;
   fix.pose = functor.PoseFrom(x.data());
+  fix.pose.yaw_rad = std::remainder(fix.pose.yaw_rad, 2.0 * kPi);  // (-pi, pi]
   fix.residual_um = 1000.0 * std::sqrt(r.squaredNorm() / (2.0 * n));
   const Eigen::Matrix<double, P, P> jtj = jacobian.transpose() * jacobian;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, P, P>> eig(jtj);
@@ -141,7 +144,7 @@ Fix LocateTwoEmitters(const ReceiverModel& model, EmitterObservation a, EmitterO
   const Eigen::Vector2d ha = (a.emitter_mm[2] - z) * sa, hb = (b.emitter_mm[2] - z) * sb;
   const Eigen::Vector2d hd = hb - ha;
   if (hd.norm() < 1e-9 * d.norm()) return Failure("both emitters are seen in the same direction", 2);
-  const double yaw = std::atan2(d.y(), d.x()) - std::atan2(hd.y(), hd.x());
+  const double yaw = std::remainder(std::atan2(d.y(), d.x()) - std::atan2(hd.y(), hd.x()), 2.0 * kPi);
   const Eigen::Vector2d pa = Eigen::Vector2d(a.emitter_mm[0], a.emitter_mm[1]) - Rotate2(yaw, ha);
   const Eigen::Vector2d pb = Eigen::Vector2d(b.emitter_mm[0], b.emitter_mm[1]) - Rotate2(yaw, hb);
   const Eigen::Vector2d p = 0.5 * (pa + pb);
@@ -176,6 +179,31 @@ Fix LocateFullPose(const ReceiverModel& model, std::vector<EmitterObservation> o
   return Refine<Eigen::Dynamic, 6>(model, obs.data(), n, 0.0, 0.0, x);
 }
 
+Fix LocateLevel(const ReceiverModel& model, std::vector<EmitterObservation> obs, const LocateOptions& options) {
+  const int n = static_cast<int>(obs.size());
+  if (n < 2) return Failure("a level fix needs at least 2 emitters", n);
+  std::string why;
+  for (auto& o : obs)
+    if (!Prepare(model, &o, &why)) return Failure(why, n);
+  int best_i = 0, best_j = 1;
+  double best = -1;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      const double dx = obs[i].emitter_mm[0] - obs[j].emitter_mm[0];
+      const double dy = obs[i].emitter_mm[1] - obs[j].emitter_mm[1];
+      if (dx * dx + dy * dy > best) best = dx * dx + dy * dy, best_i = i, best_j = j;
+    }
+  const Fix guess = LocateTwoEmitters(model, obs[best_i], obs[best_j], options);
+  if (!guess.ok) return Failure("initial guess failed: " + guess.error, n);
+  const auto& g = guess.pose;
+  if (options.height_mode == HeightMode::kComputed) {
+    Eigen::Matrix<double, 4, 1> x(g.x_mm, g.y_mm, g.z_mm, g.yaw_rad);
+    return Refine<Eigen::Dynamic, 4>(model, obs.data(), n, 0.0, 0.0, x);
+  }
+  Eigen::Matrix<double, 3, 1> x(g.x_mm, g.y_mm, g.yaw_rad);
+  return Refine<Eigen::Dynamic, 3>(model, obs.data(), n, options.height_mm, 0.0, x);
+}
+
 Fix Locate(const ReceiverModel& model, const std::vector<EmitterObservation>& obs,
            const LocateOptions& options) {
   switch (obs.size()) {
@@ -187,7 +215,7 @@ Fix Locate(const ReceiverModel& model, const std::vector<EmitterObservation>& ob
     case 2:
       return LocateTwoEmitters(model, obs[0], obs[1], options);
     default:
-      return LocateFullPose(model, obs);
+      return options.level ? LocateLevel(model, obs, options) : LocateFullPose(model, obs);
   }
 }
 

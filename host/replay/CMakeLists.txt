@@ -3,7 +3,7 @@
 # emitter.
 add_library(vlp_replay STATIC replay.cpp row_writer.cpp)
 target_include_directories(vlp_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(vlp_replay PUBLIC vlp_capture vlp_config vlp_dsp vlp_core vlp_common)
+target_link_libraries(vlp_replay PUBLIC vlp_capture vlp_config vlp_dsp vlp_kernels vlp_core vlp_common)
 
 add_library(vlp_replay_command OBJECT command.cpp)
 target_link_libraries(vlp_replay_command PUBLIC vlp_replay)

@@ -13,6 +13,9 @@
 #include "vlp/demod/iq_demodulator_bank.h"
 #include "vlp/dsp/bandpass_bank.h"
 #include "vlp/dsp/fft_bank.h"
+#include "vlp/kernels/avx2_mix_kernel.h"
+#include "vlp/kernels/avx2_resonator_kernel.h"
+#include "vlp/kernels/kernel_selection.h"
 #include "vlp/receiver/receiver.h"
 
 namespace vlp::replay {
@@ -150,14 +153,25 @@ ReplaySummary RunReplay(const ReplayOptions& options, std::ostream& out, std::os
     log << "vlp: warning: " << options.capture_path << ": last " << summary.frames_skipped
         << " frames (a partial window of " << n << ") skipped\n";
 
+  // iq / goertzel: the same bank code with the portable or the AVX2 kernel
+  // (identical bits, tests/host/kernels); VLP_KERNEL=portable forces the former.
+  const bool avx2 = kernels::KernelSetFromEnvironment() == kernels::KernelSet::kAvx2;
   auto rows = RowWriter::Create(options.format, out);
   std::unique_ptr<Method> method;
   switch (file.method) {
     case config::Method::kIq:
-      method = std::make_unique<FixedPointMethod<demod::IqDemodulatorBank>>(rc, file, fs, *rows, summary);
+      if (avx2)
+        method = std::make_unique<FixedPointMethod<demod::BasicIqDemodulatorBank<kernels::Avx2MixKernel>>>(
+            rc, file, fs, *rows, summary);
+      else
+        method = std::make_unique<FixedPointMethod<demod::IqDemodulatorBank>>(rc, file, fs, *rows, summary);
       break;
     case config::Method::kGoertzel:
-      method = std::make_unique<FixedPointMethod<demod::GoertzelBank>>(rc, file, fs, *rows, summary);
+      if (avx2)
+        method = std::make_unique<FixedPointMethod<demod::BasicGoertzelBank<kernels::Avx2ResonatorKernel>>>(
+            rc, file, fs, *rows, summary);
+      else
+        method = std::make_unique<FixedPointMethod<demod::GoertzelBank>>(rc, file, fs, *rows, summary);
       break;
     case config::Method::kFft: {
       auto fft = std::make_unique<HostMethod<dsp::FftBank>>(rc, file, fs, *rows, summary);

@@ -26,7 +26,8 @@ inline uint32_t MagnitudeShifted(const ChannelIq& z, int* shift) {
 inline uint32_t AmplitudeQ8(const ChannelIq& z, uint64_t weight_sum_q15, uint32_t scale) {
   if (weight_sum_q15 == 0 || scale == 0) return 0;
   int s = 0;
-  const double m = static_cast<double>(MagnitudeShifted(z, &s)) * static_cast<double>(uint64_t{1} << s);
+  const uint32_t magnitude = MagnitudeShifted(z, &s);  // sets s: a statement of its own
+  const double m = static_cast<double>(magnitude) * static_cast<double>(uint64_t{1} << s);
   const double q8 = m * 512.0 * 32768.0 / (static_cast<double>(weight_sum_q15) * scale) + 0.5;
   return q8 >= 4294967295.0 ? 0xFFFFFFFFu : static_cast<uint32_t>(q8);
 }

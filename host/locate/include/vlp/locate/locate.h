@@ -22,6 +22,10 @@ struct LocateOptions {
   double height_mm = 0.0;  // lens z when height_mode == kKnown (and for 1-emitter fixes)
   bool yaw_known = false;  // required for 1-emitter fixes
   double yaw_rad = 0.0;
+  // With >= 3 emitters, keep the receiver level (roll = pitch = 0; the
+  // calibrated misalignment already describes the sensor tilt) and solve
+  // x, y, yaw (+ z if computed) by least squares instead of the full pose.
+  bool level = false;
 };
 
 struct Fix {
@@ -41,6 +45,8 @@ Fix LocateOneEmitter(const ReceiverModel& model, EmitterObservation observation,
 Fix LocateTwoEmitters(const ReceiverModel& model, EmitterObservation a, EmitterObservation b,
                       const LocateOptions& options);
 Fix LocateFullPose(const ReceiverModel& model, std::vector<EmitterObservation> observations);
+Fix LocateLevel(const ReceiverModel& model, std::vector<EmitterObservation> observations,
+                const LocateOptions& options);
 
 // Dispatches on the number of observations.
 Fix Locate(const ReceiverModel& model, const std::vector<EmitterObservation>& observations,

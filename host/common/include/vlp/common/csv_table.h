@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace vlp::calib {
+namespace vlp {
 
 class CsvTable {
  public:
@@ -14,6 +14,7 @@ class CsvTable {
 
   const std::string& path() const { return path_; }
   size_t num_rows() const { return rows_.size(); }
+  size_t num_columns() const { return header_.size(); }
   bool HasColumn(const std::string& name) const;
   // Index of a required column; throws "PATH: missing column 'NAME'".
   size_t Column(const std::string& name) const;
@@ -30,4 +31,4 @@ class CsvTable {
   std::vector<size_t> line_numbers_;
 };
 
-}  // namespace vlp::calib
+}  // namespace vlp

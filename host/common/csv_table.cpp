@@ -1,4 +1,4 @@
-#include "vlp/calib/csv_table.h"
+#include "vlp/common/csv_table.h"
 
 #include <cerrno>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "vlp/common/error.h"
 
-namespace vlp::calib {
+namespace vlp {
 namespace {
 
 std::vector<std::string> SplitLine(const std::string& line) {
@@ -97,4 +97,4 @@ long CsvTable::Integer(size_t row, size_t column) const {
   return static_cast<long>(value);
 }
 
-}  // namespace vlp::calib
+}  // namespace vlp

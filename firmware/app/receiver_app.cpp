@@ -1,0 +1,127 @@
+#include "receiver_app.h"
+
+#include <new>
+
+#include "board.h"
+#include "board_mix_kernel.h"
+#include "text_format.h"
+#include "vlp/demod/goertzel_bank.h"
+#include "vlp/demod/iq_demodulator_bank.h"
+#include "vlp/protocol/can_mapping.h"
+#include "vlp/protocol/uart_link.h"
+#include "vlp/receiver/receiver.h"
+
+namespace vlp::firmware {
+namespace {
+
+AppCounters counters;
+AppConfig app_config;
+
+// One link frame counter for every message (gaps show lost frames).
+uint16_t next_sequence = 0;
+
+void SendPacket(const uint8_t* frame, size_t n) {
+  uint8_t packet[protocol::kMaxUartPacketBytes];
+  const size_t m = protocol::EncodeUartPacket(frame, n, packet, sizeof(packet));
+  if (m != 0 && board::SendUart(packet, m)) ++counters.frames_sent;
+  else ++counters.dropped_frames;
+}
+
+void SendCanFrame(const protocol::CanFrame& f) {
+  if (!board::SendCan(f)) ++counters.dropped_can_frames;
+}
+
+void SendStreamConfig() {
+  protocol::StreamConfig s = MakeStreamConfig(app_config);
+  s.sequence = next_sequence++;
+  uint8_t frame[protocol::kMaxFrameBytes];
+  SendPacket(frame, protocol::EncodeStreamConfig(s, frame, sizeof(frame)));
+  if (app_config.can != CanMode::kOff && board::HasCan())
+    protocol::EncodeCanConfig(s, app_config.can == CanMode::kFd, protocol::kDefaultCanBase, SendCanFrame);
+}
+
+void SendWindow(const Measurement& m) {
+  if (counters.windows % app_config.config_every == 0) SendStreamConfig();
+  ++counters.windows;
+  counters.clipped_samples += m.clipped_samples;
+  counters.overruns = m.overruns_total;
+  const protocol::WindowReport r =
+      protocol::MakeWindowReport(m, next_sequence++, counters.dropped_frames);
+  uint8_t frame[protocol::kMaxFrameBytes];
+  SendPacket(frame, protocol::EncodeWindowReport(r, frame, sizeof(frame)));
+  if (app_config.can != CanMode::kOff && board::HasCan())
+    protocol::EncodeCanWindow(r, app_config.can == CanMode::kFd, protocol::kDefaultCanBase, SendCanFrame);
+  board::EpochPulse();
+}
+
+void LogSummary() {
+  TextLine line;
+  line.Add("vlp-fw: windows=").Add(counters.windows)
+      .Add(" frames_sent=").Add(counters.frames_sent)
+      .Add(" dropped_frames=").Add(counters.dropped_frames)
+      .Add(" overruns=").Add(counters.overruns)
+      .Add(" clipped_samples=").Add(counters.clipped_samples)
+      .Add(" blocks=").Add(counters.blocks)
+      .Add(" samples=").Add(counters.samples)
+      .Add(" emitters=").Add(app_config.num_emitters)
+      .Add(" drain_cycles=").Add(counters.drain_cycles);
+  board::Log(line.c_str());
+}
+
+template <class Bank>
+void RunLoop(Receiver<Bank>& receiver, AppRing& ring) {
+  board::StartAcquisition(ring, app_config);
+  for (;;) {
+    board::KickWatchdog();
+    if (ring.pending() == 0) {
+      if (board::AcquisitionFinished() && ring.pending() == 0) return;
+      board::WaitForEvent();
+      continue;
+    }
+    const uint64_t t0 = board::CycleCount();
+    const uint64_t p0 = board::ProducerCycles();
+    const uint32_t blocks = receiver.Drain(ring, SendWindow);
+    counters.drain_cycles += (board::CycleCount() - t0) - (board::ProducerCycles() - p0);
+    counters.blocks += blocks;
+    counters.samples += uint64_t{blocks} * kBlockFrames;
+  }
+}
+
+// Static storage for whichever bank the configuration picks.
+template <class T>
+T& Construct(const ReceiverConfig& config) {
+  alignas(T) static unsigned char storage[sizeof(T)];
+  return *new (storage) T(config);
+}
+
+}  // namespace
+
+const AppCounters& Counters() { return counters; }
+
+int RunReceiverApp(AppRing& ring) {
+  const char* error = nullptr;
+  if (!ParseAppConfig(board::ConfigText(), app_config, &error)) {
+    board::Log(error);
+    return 2;
+  }
+  const ReceiverConfig rc = MakeReceiverConfig(app_config);
+  const demod::ConfigStatus status = demod::Validate(rc.bank);
+  if (status != demod::ConfigStatus::kOk) {
+    TextLine line;
+    line.Add("config: ").Add(demod::ConfigStatusText(status));
+    board::Log(line.c_str());
+    return 2;
+  }
+  if (!board::OpenSource(app_config, &error)) {
+    board::Log(error);
+    return 2;
+  }
+  if (app_config.method == protocol::Method::kIq)
+    RunLoop(Construct<Receiver<demod::BasicIqDemodulatorBank<BoardMixKernel>>>(rc), ring);
+  else
+    RunLoop(Construct<Receiver<demod::BasicGoertzelBank<BoardResonatorKernel>>>(rc), ring);
+  LogSummary();
+  return 0;
+}
+
+}  // namespace vlp::firmware

@@ -1,0 +1,10 @@
+// The core's kernels on the host board: the portable ones.
+#pragma once
+
+#include "vlp/demod/goertzel_bank.h"
+#include "vlp/demod/mix_kernel.h"
+
+namespace vlp::firmware {
+using BoardMixKernel = demod::PortableMixKernel;
+using BoardResonatorKernel = demod::PortableResonatorKernel;
+}  // namespace vlp::firmware

@@ -1,0 +1,9 @@
+# Weak calibration with Ceres (`vlp calibrate`) and the files it reads/writes.
+add_library(vlp_calib STATIC toml_reading.cpp calibration_file.cpp site_file.cpp
+                             observations_file.cpp weak_calibration.cpp obs_from_replay.cpp)
+target_include_directories(vlp_calib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(vlp_calib PUBLIC vlp_geometry vlp_common Ceres::ceres Eigen3::Eigen
+                                       tomlplusplus::tomlplusplus)
+
+add_library(vlp_calibrate_command OBJECT command.cpp)
+target_link_libraries(vlp_calibrate_command PUBLIC vlp_calib)

@@ -1,0 +1,21 @@
+// The Goertzel bank's resonator kernel (vlp/demod/goertzel_bank.h) with
+// AVX2: eight lanes per register, the 32x32->64 feedback products with
+// _mm256_mul_epi32 on the even and odd lanes. Same bits as the portable
+// kernel (tests/host/kernels). Call it only where CpuHasAvx2() is true.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "vlp/ring/adc_frame.h"
+
+namespace vlp::kernels {
+
+struct Avx2ResonatorKernel {
+  // Same contract as demod::PortableResonatorKernel::Run: lanes are run in
+  // groups of eight (the arrays are padded), lane l reads input[t][l % 4].
+  static void Run(const int32_t (*input)[kChannels], uint32_t len, const int32_t* coefficient,
+                  int32_t* s1_state, int32_t* s2_state, size_t lanes);
+};
+
+}  // namespace vlp::kernels

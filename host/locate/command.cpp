@@ -1,0 +1,79 @@
+// `vlp locate IMPACTS.csv --calib calib.toml [--height-mm H | --compute-height] [--yaw-deg Y] [--out FILE]`
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "vlp/calib/calibration_file.h"
+#include "vlp/common/command_registry.h"
+#include "vlp/common/error.h"
+#include "vlp/locate/locate_file.h"
+
+namespace {
+
+struct LocateArgs {
+  std::string impacts, calib, out;
+  double height_mm = NAN;
+  bool compute_height = false;
+  double yaw_deg = NAN;
+  bool level = false;
+};
+
+void Run(const LocateArgs& a) {
+  const vlp::calib::Calibration calibration = vlp::calib::ReadCalibration(a.calib);
+  const auto windows = vlp::locate::GroupByWindow(vlp::locate::ReadImpacts(a.impacts));
+  vlp::locate::LocateOptions options;
+  options.height_mode = a.compute_height ? vlp::locate::HeightMode::kComputed : vlp::locate::HeightMode::kKnown;
+  options.height_mm = std::isnan(a.height_mm) ? calibration.plane_z_mm : a.height_mm;
+  options.level = a.level;
+  options.yaw_known = !std::isnan(a.yaw_deg);
+  options.yaw_rad = options.yaw_known ? a.yaw_deg / 57.295779513082320876798 : 0.0;
+  std::vector<std::string> notes;
+  const auto fixes = vlp::locate::LocateWindows(calibration, windows, options, &notes);
+  for (const auto& n : notes) std::fprintf(stderr, "vlp locate: note: %s\n", n.c_str());
+  size_t good = 0;
+  const vlp::locate::WindowFix* first_bad = nullptr;
+  for (const auto& f : fixes) {
+    if (f.fix.ok) ++good;
+    else if (first_bad == nullptr) first_bad = &f;
+  }
+  if (good == 0) {
+    throw vlp::Error(a.impacts, "no window could be located (window " + std::to_string(first_bad->window) +
+                                    ": " + first_bad->fix.error + ")");
+  }
+  if (a.out.empty()) {
+    vlp::locate::WriteFixesCsv(std::cout, fixes);
+  } else {
+    std::ofstream out(a.out);
+    if (!out) throw vlp::Error(a.out, "cannot open for writing");
+    vlp::locate::WriteFixesCsv(out, fixes);
+    if (!out) throw vlp::Error(a.out, "write failed");
+  }
+  if (first_bad != nullptr) {
+    std::fprintf(stderr, "vlp locate: %zu of %zu windows without a fix (first: window %ld: %s)\n",
+                 fixes.size() - good, fixes.size(), first_bad->window, first_bad->fix.error.c_str());
+  }
+}
+
+const vlp::CommandRegistrar kRegistrar("locate", [](CLI::App& app) {
+  auto args = std::make_shared<LocateArgs>();
+  auto* sub = app.add_subcommand(
+      "locate",
+      "Position the receiver per window from `vlp replay` impact points.\n"
+      "1 valid emitter: x,y (needs --yaw-deg; height known); 2: x,y,yaw (height known or\n"
+      "--compute-height); >=3: full pose (or level with --level). Height defaults to plane_z_mm of calib.toml.\n"
+      "Output columns: window,t_s,x_mm,y_mm,z_mm,yaw_deg,roll_deg,pitch_deg,emitters_used,\n"
+      "residual_um,sigma_x_mm,sigma_y_mm,sigma_z_mm,sigma_yaw_deg,status");
+  sub->add_option("impacts", args->impacts, "IMPACTS.csv written by `vlp replay`")->required();
+  sub->add_option("--calib", args->calib, "calib.toml written by `vlp calibrate`")->required();
+  auto* height = sub->add_option("--height-mm", args->height_mm, "known lens height z (mm)");
+  sub->add_flag("--compute-height", args->compute_height, "compute the height from 2 emitters")->excludes(height);
+  sub->add_option("--yaw-deg", args->yaw_deg, "known yaw (deg), enables 1-emitter fixes");
+  sub->add_flag("--level", args->level,
+                "with >=3 emitters keep roll = pitch = 0 and fit x, y, yaw (+ z with --compute-height)");
+  sub->add_option("--out", args->out, "output CSV (default: stdout)");
+  sub->callback([args] { Run(*args); });
+});
+
+}  // namespace

@@ -1,0 +1,181 @@
+#!/usr/bin/python3
+"""One firmware test case: make a capture, replay it on the host (reference),
+run the firmware (host board or QEMU) on it, decode its UART bytes and compare
+field for field.
+
+  fw_case.py --tools DIR --work DIR --capture "FS FRAMES SEED TONE..."
+             --config "key=value ..." (--host BIN | --qemu ELF)
+             [--vlp BIN] --expect same|overrun|dropped [--candump]
+
+--tools holds make_capture, reference_replay and vlp-decode (host programs).
+If --vlp names a `vlp` with the replay subcommand, its output is the
+reference; otherwise reference_replay (the same Receiver::Process call).
+"""
+import argparse
+import csv
+import os
+import subprocess
+import sys
+
+COLUMNS = ["window", "t_s", "emitter", "frequency_hz", "x_mm", "y_mm", "amplitude", "snr_db", "flags"]
+QEMU_TIMEOUT_S = 120
+
+
+def run(cmd, **kw):
+    r = subprocess.run(cmd, capture_output=True, text=True, **kw)
+    if r.returncode != 0:
+        sys.exit("FAIL: %s exited %d\nstdout: %s\nstderr: %s" % (" ".join(cmd), r.returncode, r.stdout[-2000:], r.stderr[-2000:]))
+    return r
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    for c in COLUMNS:
+        if rows and c not in rows[0]:
+            sys.exit("FAIL: %s lacks column %s" % (path, c))
+    return rows
+
+
+def key(row):
+    return (int(row["window"]), int(row["emitter"]))
+
+
+def same_fields(a, b):
+    # Text of every replay column: both sides print host/replay's formats.
+    return all(a[c] == b[c] for c in COLUMNS)
+
+
+def reference(args, capture, config_words):
+    out = os.path.join(args.work, "reference.csv")
+    if args.vlp and subprocess.run([args.vlp, "replay", "--help"], capture_output=True).returncode == 0:
+        toml = os.path.join(args.work, "receiver.toml")
+        with open(toml, "w") as f:
+            f.write(to_toml(config_words))
+        r = run([args.vlp, "replay", capture, "--config", toml])
+        print("reference: vlp replay")
+    else:
+        r = run([os.path.join(args.tools, "reference_replay"), capture] + config_words)
+        print("reference: reference_replay (Receiver::Process; vlp replay not built)")
+    with open(out, "w") as f:
+        f.write(r.stdout)
+    return read_csv(out)
+
+
+def to_toml(words):
+    kv = dict(w.split("=", 1) for w in words if not w.startswith("emitter="))
+    lines = ["sample_rate_hz = %s" % kv.get("fs", "1000000"),
+             "window_samples = %s" % kv.get("window", "10000"),
+             'method = "%s"' % kv.get("method", "iq"),
+             "window_taper = %s" % kv.get("taper", "0.1")]
+    lines += ["[psd]"]
+    psd = kv.get("psd_mm", "9.0")
+    lines += ["length_x_mm = %s" % kv.get("psd_x_mm", psd), "length_y_mm = %s" % kv.get("psd_y_mm", psd)]
+    if "adc_bits" in kv:
+        lines += ["[adc]", "bits = %s" % kv["adc_bits"]]
+    for w in words:
+        if w.startswith("emitter="):
+            i, f = w[len("emitter="):].split(":")
+            lines += ["[[emitter]]", "id = %s" % i, "frequency_hz = %s" % f]
+    return "\n".join(lines) + "\n"
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("--tools", required=True)
+    p.add_argument("--work", required=True)
+    p.add_argument("--capture", required=True)
+    p.add_argument("--config", required=True)
+    p.add_argument("--host")
+    p.add_argument("--qemu")
+    p.add_argument("--vlp")
+    p.add_argument("--expect", choices=["same", "overrun", "dropped"], required=True)
+    p.add_argument("--candump", action="store_true")
+    p.add_argument("--dbc", help="firmware/can/vlp.dbc: decode the candump log with it too")
+    args = p.parse_args()
+    os.makedirs(args.work, exist_ok=True)
+    capture = os.path.join(args.work, "capture.wav")
+    run([os.path.join(args.tools, "make_capture"), capture] + args.capture.split())
+    uart = os.path.join(args.work, "uart.bin")
+    config_words = args.config.split()
+    ref = reference(args, capture, [w for w in config_words if not w.startswith(("dma_rate_percent=", "link_bytes_per_block=", "can=", "config_every="))])
+
+    words = ["capture=" + capture] + config_words
+    if args.host:
+        r = run([args.host] + words + ["out=" + uart])
+    else:
+        cmd = ["timeout", str(QEMU_TIMEOUT_S), "qemu-system-arm", "-M", "mps2-an386", "-display", "none",
+               "-monitor", "none", "-serial", "file:" + uart,
+               "-semihosting-config", "enable=on,target=native",
+               "-icount", "shift=0,align=off,sleep=off", "-kernel", args.qemu, "-append", " ".join(words)]
+        r = run(cmd)
+    print(r.stderr.strip())
+
+    decoded = os.path.join(args.work, "firmware.csv")
+    decode = [os.path.join(args.tools, "vlp-decode"), "decode", uart, "--counters", "--out", decoded]
+    if args.expect == "dropped":
+        decode.append("--keep-going")
+    d = run(decode)
+    fw = read_csv(decoded)
+    can_rows = None
+    if args.candump:
+        can_csv = os.path.join(args.work, "candump.csv")
+        run([os.path.join(args.tools, "vlp-decode"), "decode", "--candump", uart + ".candump", "--counters", "--out", can_csv])
+        can_rows = read_csv(can_csv)
+
+    if not ref:
+        sys.exit("FAIL: reference produced no rows")
+    ref_by_key = {key(r): r for r in ref}
+    fw_by_key = {key(r): r for r in fw}
+    if len(fw_by_key) != len(fw):
+        sys.exit("FAIL: duplicate (window, emitter) rows from the firmware")
+    last = fw[-1] if fw else None
+    if args.expect == "same":
+        if len(fw) != len(ref):
+            sys.exit("FAIL: firmware gave %d rows, reference %d" % (len(fw), len(ref)))
+        bad = [k for k in ref_by_key if k not in fw_by_key or not same_fields(ref_by_key[k], fw_by_key[k])]
+        if bad:
+            k = bad[0]
+            sys.exit("FAIL: %d rows differ; first %s:\n ref %s\n fw  %s" % (len(bad), k, ref_by_key[k], fw_by_key.get(k)))
+        if int(last["overruns_total"]) != 0 or int(last["dropped_frames"]) != 0:
+            sys.exit("FAIL: unexpected overruns/drops: %s" % last)
+        print("PASS: %d rows (%d windows) equal field for field" % (len(fw), len({k[0] for k in fw_by_key})))
+        return
+    # Overrun / dropped: rows untouched by the fault still equal the reference.
+    untouched = [r for r in fw if int(r["missing_samples"]) == 0 and not int(r["flags"]) & 4]
+    mismatched = [r for r in untouched if not same_fields(r, ref_by_key[key(r)])]
+    if mismatched:
+        sys.exit("FAIL: %d untouched rows differ from the reference; first %s" % (len(mismatched), mismatched[0]))
+    if args.expect == "overrun":
+        flagged = [r for r in fw if int(r["flags"]) & 4]
+        if int(last["overruns_total"]) == 0 or not flagged:
+            sys.exit("FAIL: no overrun counted/flagged: %s" % last)
+        if any(int(r["missing_samples"]) > 0 and not int(r["flags"]) & 4 for r in fw):
+            sys.exit("FAIL: a window with missing samples is not flagged")
+        if key(fw[-1])[0] != key(ref[-1])[0] and key(fw[-1])[0] < key(ref[-1])[0] - 1:
+            sys.exit("FAIL: processing stopped at window %d of %d" % (key(fw[-1])[0], key(ref[-1])[0]))
+        print("PASS: overruns_total=%s, %d rows flagged overrun, %d untouched rows equal the reference, last window %d"
+              % (last["overruns_total"], len(flagged), len(untouched), key(fw[-1])[0]))
+    else:
+        if int(last["dropped_frames"]) == 0 or len(fw) >= len(ref):
+            sys.exit("FAIL: no dropped frames counted: %s" % last)
+        if "frames missing" not in d.stderr:
+            sys.exit("FAIL: decode did not report the sequence gaps: %s" % d.stderr)
+        print("PASS: dropped_frames=%s counted, %d of %d rows arrived, all equal the reference"
+              % (last["dropped_frames"], len(fw), len(ref)))
+    if can_rows is not None:
+        # The CAN link had room for everything: all windows, field for field.
+        if len(can_rows) != len(ref) or any(not same_fields(a, b) for a, b in zip(can_rows, ref)):
+            sys.exit("FAIL: the candump decode differs from the reference")
+        print("PASS: candump decode: %d rows equal the reference field for field" % len(can_rows))
+        if args.dbc:
+            sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+            import dbc_check
+            n = dbc_check.check(args.dbc, uart + ".candump", ref)
+            if n != len(ref):
+                sys.exit("FAIL: the DBC decoded %d of %d emitter rows" % (n, len(ref)))
+            print("PASS: %s decodes all %d emitter rows of the candump log like the CSV" % (os.path.basename(args.dbc), n))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,45 @@
+// VLP_KERNEL's names: what each picks, and one-line errors for the rest.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "vlp/common/error.h"
+#include "vlp/kernels/kernel_selection.h"
+
+namespace vlp::kernels {
+namespace {
+
+TEST(KernelSelection, AutoPicksTheBestAvailable) {
+  const KernelSet best = CpuHasAvx2() ? KernelSet::kAvx2 : KernelSet::kPortable;
+  EXPECT_EQ(SelectKernelSet(nullptr), best);
+  EXPECT_EQ(SelectKernelSet(""), best);
+  EXPECT_EQ(SelectKernelSet("auto"), best);
+}
+
+TEST(KernelSelection, PortableCanAlwaysBeForced) {
+  EXPECT_EQ(SelectKernelSet("portable"), KernelSet::kPortable);
+  EXPECT_STREQ(KernelSetName(KernelSet::kPortable), "portable");
+  EXPECT_STREQ(KernelSetName(KernelSet::kAvx2), "avx2");
+}
+
+TEST(KernelSelection, Avx2OnlyWhereTheCpuHasIt) {
+  if (CpuHasAvx2()) {
+    EXPECT_EQ(SelectKernelSet("avx2"), KernelSet::kAvx2);
+  } else {
+    EXPECT_THROW(SelectKernelSet("avx2"), Error);
+  }
+}
+
+TEST(KernelSelection, UnknownNameIsAnErrorNamingTheVariable) {
+  try {
+    SelectKernelSet("sse9");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("VLP_KERNEL"), std::string::npos) << what;
+    EXPECT_NE(what.find("sse9"), std::string::npos) << what;
+  }
+}
+
+}  // namespace
+}  // namespace vlp::kernels

@@ -1,0 +1,105 @@
+#include "vlp/locate/locate_file.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "vlp/common/error.h"
+
+namespace vlp::locate {
+namespace {
+
+std::string TempPath(const std::string& name) {
+  return ::testing::TempDir() + "/locate_file_test_" + name;
+}
+
+void WriteText(const std::string& path, const std::string& text) {
+  std::ofstream(path) << text;
+}
+
+calib::Calibration TwoEmitterCalibration() {
+  calib::Calibration c;
+  c.intrinsics = {8.0, 0.05, -0.03, 1e-3, 0.0};
+  c.misalignment = {0.01, -0.005, 0.02};
+  c.emitters = {{"2", {0, 0, 2950}}, {"4", {600, 600, 2950}}};
+  c.plane_z_mm = 100.0;
+  return c;
+}
+
+TEST(LocateFile, CalibrationRoundTripsThroughToml) {
+  const std::string path = TempPath("calib.toml");
+  calib::Calibration c = TwoEmitterCalibration();
+  c.warnings = {"k1 sits on its bound"};
+  calib::WriteCalibration(path, c);
+  const calib::Calibration back = calib::ReadCalibration(path);
+  EXPECT_DOUBLE_EQ(back.intrinsics.k1, c.intrinsics.k1);
+  EXPECT_NEAR(back.misalignment.gamma_rad, c.misalignment.gamma_rad, 1e-15);
+  ASSERT_EQ(back.emitters.size(), 2u);
+  EXPECT_EQ(back.emitters[1].id, "4");
+  EXPECT_DOUBLE_EQ(back.emitters[1].xyz_mm[1], 600.0);
+  ASSERT_EQ(back.warnings.size(), 1u);
+}
+
+TEST(LocateFile, UnknownCalibrationKeyNamesFileAndKey) {
+  const std::string path = TempPath("bad.toml");
+  WriteText(path,
+            "[receiver]\nf_mm=8.0\ncx_mm=0.0\ncy_mm=0.0\nk1_per_mm2=0.0\nalpha_deg=0.0\nbeta_deg=0.0\n"
+            "gamma_deg=0.0\nplane_z_mm=0.0\nfocal=3.0\n[[emitter]]\nid=1\nx_mm=0.0\ny_mm=0.0\nz_mm=1.0\n");
+  try {
+    calib::ReadCalibration(path);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ": unknown key [receiver] focal"), std::string::npos) << e.what();
+  }
+}
+
+TEST(LocateFile, LocatesWindowsAndSkipsFlaggedRows) {
+  const calib::Calibration c = TwoEmitterCalibration();
+  const ReceiverModel m = ModelFromCalibration(c);
+  const geometry::Pose<double> truth{200, -150, 100, -1.57, 0, 0};
+  double x2, y2, x4, y4;
+  ASSERT_TRUE(geometry::ProjectToPsd(m.intrinsics, m.misalignment, truth, c.emitters[0].xyz_mm, &x2, &y2));
+  ASSERT_TRUE(geometry::ProjectToPsd(m.intrinsics, m.misalignment, truth, c.emitters[1].xyz_mm, &x4, &y4));
+  std::ostringstream csv;
+  csv.precision(17);
+  csv << "window,t_s,emitter,frequency_hz,x_mm,y_mm,amplitude,snr_db,flags,extra\n"
+      << "0,0.0,2,50000,"<< x2 << "," << y2 << ",1,60,0,a\n"
+      << "0,0.0,4,70000," << x4 << "," << y4 << ",1,60,0,b\n"
+      << "1,0.1,2,50000," << x2 << "," << y2 << ",1,60,0,c\n"
+      << "1,0.1,4,70000,nan,nan,1,60,4,d\n"
+      << "1,0.1,9,90000,0.1,0.1,1,60,0,e\n";
+  const std::string path = TempPath("impacts.csv");
+  WriteText(path, csv.str());
+  LocateOptions options;
+  options.height_mm = 100.0;
+  std::vector<std::string> notes;
+  const auto fixes = LocateWindows(c, GroupByWindow(ReadImpacts(path)), options, &notes);
+  ASSERT_EQ(fixes.size(), 2u);
+  ASSERT_TRUE(fixes[0].fix.ok) << fixes[0].fix.error;
+  EXPECT_NEAR(fixes[0].fix.pose.x_mm, 200, 1e-6);
+  EXPECT_NEAR(fixes[0].fix.pose.y_mm, -150, 1e-6);
+  EXPECT_FALSE(fixes[1].fix.ok);  // emitter 4 flagged, 9 unknown, no yaw given
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("'9'"), std::string::npos);
+  std::ostringstream out;
+  WriteFixesCsv(out, fixes);
+  EXPECT_EQ(out.str().substr(0, 55), "window,t_s,x_mm,y_mm,z_mm,yaw_deg,roll_deg,pitch_deg,em");
+}
+
+TEST(LocateFile, TruncatedImpactFileIsAnError) {
+  const std::string path = TempPath("truncated.csv");
+  WriteText(path, "window,t_s,emitter,x_mm,y_mm,flags\n0,0.0,2,0.1\n");
+  EXPECT_THROW(ReadImpacts(path), Error);
+  WriteText(path, "window,t_s,emitter,x_mm,flags\n0,0.0,2,0.1,0\n");
+  try {
+    ReadImpacts(path);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": missing column 'y_mm'");
+  }
+}
+
+}  // namespace
+}  // namespace vlp::locate
