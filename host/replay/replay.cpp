@@ -13,6 +13,7 @@
 #include "vlp/demod/iq_demodulator_bank.h"
 #include "vlp/dsp/bandpass_bank.h"
 #include "vlp/dsp/fft_bank.h"
+#include "vlp/kernels/avx2_channel_stats.h"
 #include "vlp/kernels/avx2_mix_kernel.h"
 #include "vlp/kernels/avx2_resonator_kernel.h"
 #include "vlp/kernels/kernel_selection.h"
@@ -161,14 +162,14 @@ ReplaySummary RunReplay(const ReplayOptions& options, std::ostream& out, std::os
   switch (file.method) {
     case config::Method::kIq:
       if (avx2)
-        method = std::make_unique<FixedPointMethod<demod::BasicIqDemodulatorBank<kernels::Avx2MixKernel>>>(
+        method = std::make_unique<FixedPointMethod<demod::BasicIqDemodulatorBank<kernels::Avx2MixKernel, kernels::Avx2ChannelStats>>>(
             rc, file, fs, *rows, summary);
       else
         method = std::make_unique<FixedPointMethod<demod::IqDemodulatorBank>>(rc, file, fs, *rows, summary);
       break;
     case config::Method::kGoertzel:
       if (avx2)
-        method = std::make_unique<FixedPointMethod<demod::BasicGoertzelBank<kernels::Avx2ResonatorKernel>>>(
+        method = std::make_unique<FixedPointMethod<demod::BasicGoertzelBank<kernels::Avx2ResonatorKernel, kernels::Avx2ChannelStats>>>(
             rc, file, fs, *rows, summary);
       else
         method = std::make_unique<FixedPointMethod<demod::GoertzelBank>>(rc, file, fs, *rows, summary);

@@ -94,8 +94,8 @@ struct NoResonatorKernel {
 using NoKernelBanks =
     Banks<vlp::demod::BasicIqDemodulatorBank<NoMixKernel>, vlp::demod::BasicGoertzelBank<NoResonatorKernel>>;
 using PortableBanks = Banks<vlp::demod::IqDemodulatorBank, vlp::demod::GoertzelBank>;
-using Avx2Banks = Banks<vlp::demod::BasicIqDemodulatorBank<vlp::kernels::Avx2MixKernel>,
-                        vlp::demod::BasicGoertzelBank<vlp::kernels::Avx2ResonatorKernel>>;
+using Avx2Banks = Banks<vlp::demod::BasicIqDemodulatorBank<vlp::kernels::Avx2MixKernel, vlp::kernels::Avx2ChannelStats>,
+                        vlp::demod::BasicGoertzelBank<vlp::kernels::Avx2ResonatorKernel, vlp::kernels::Avx2ChannelStats>>;
 
 // Seconds for the iq and goertzel receivers over all frames.
 template <class B>

@@ -41,6 +41,7 @@ enum class ConfigStatus : uint8_t {
   kFrequencyZero,
   kEmittersTooClose,       // closer than 2 fs / N: the window cannot separate them
   kTaperTooLong,           // more than the whole window
+  kRailsInverted,          // clip_high <= clip_low
 };
 
 constexpr const char* ConfigStatusText(ConfigStatus s) {
@@ -54,6 +55,7 @@ constexpr const char* ConfigStatusText(ConfigStatus s) {
     case ConfigStatus::kFrequencyZero: return "emitter frequency is zero";
     case ConfigStatus::kEmittersTooClose: return "two emitters closer than 2*fs/N";
     case ConfigStatus::kTaperTooLong: return "window taper above 1000 permille";
+    case ConfigStatus::kRailsInverted: return "clip_high is not above clip_low";
   }
   return "unknown";
 }
@@ -64,6 +66,7 @@ constexpr ConfigStatus Validate(const BankConfig& c) {
   if (c.window_samples < kMinWindowSamples) return ConfigStatus::kWindowTooShort;
   if (c.window_samples > kMaxWindowSamples) return ConfigStatus::kWindowTooLong;
   if (c.taper_permille > 1000) return ConfigStatus::kTaperTooLong;
+  if (c.clip_high <= c.clip_low) return ConfigStatus::kRailsInverted;
   // 2 fs / N as a frequency word: 2 * 2^32 / N.
   const uint64_t min_spacing = (uint64_t{2} << 32) / c.window_samples;
   for (size_t k = 0; k < c.num_emitters; ++k) {

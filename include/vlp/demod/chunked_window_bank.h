@@ -3,7 +3,8 @@
 // blocks gives the same bits), the taper, per-channel statistics, clip
 // counting, overrun skips, and the WindowResult handed to the sink.
 //
-// A bank derives from ChunkedWindowBank<Bank, kChunkFrames> (CRTP) and
+// A bank derives from ChunkedWindowBank<Bank, kChunkFrames, StatsKernel>
+// (CRTP; StatsKernel as PortableChannelStats in channel_stats.h) and
 // provides:
 //   void MixSegment(const AdcFrame* frames, uint32_t len, const int32_t* weights,
 //                   uint32_t chunk_position);
@@ -27,7 +28,7 @@
 
 namespace vlp::demod {
 
-template <class Bank, uint32_t kChunk>
+template <class Bank, uint32_t kChunk, class StatsKernel>
 class ChunkedWindowBank {
  public:
   static constexpr uint32_t kChunkFrames = kChunk;
@@ -58,7 +59,7 @@ class ChunkedWindowBank {
       }
       bank().MixSegment(frames, len, weights, chunk_position_);
       chunk_position_ += len;
-      clipped_ += AccumulateChannelStats(frames, len, config_.clip_low, config_.clip_high, stats_);
+      clipped_ += StatsKernel::Accumulate(frames, len, config_.clip_low, config_.clip_high, stats_);
       clock_.Advance(len, true);
       frames += len;
       n -= len;

@@ -22,6 +22,7 @@
 #include <stdint.h>
 
 #include "vlp/demod/bank_config.h"
+#include "vlp/demod/channel_stats.h"
 #include "vlp/demod/chunked_window_bank.h"
 #include "vlp/fixed/fixed_math.h"
 #include "vlp/nco/nco.h"
@@ -64,10 +65,10 @@ struct PortableResonatorKernel {
   }
 };
 
-template <class ResonatorKernel>
+template <class ResonatorKernel, class StatsKernel = PortableChannelStats>
 class BasicGoertzelBank
-    : public ChunkedWindowBank<BasicGoertzelBank<ResonatorKernel>, 32> {
-  using Base = ChunkedWindowBank<BasicGoertzelBank<ResonatorKernel>, 32>;
+    : public ChunkedWindowBank<BasicGoertzelBank<ResonatorKernel, StatsKernel>, 32, StatsKernel> {
+  using Base = ChunkedWindowBank<BasicGoertzelBank<ResonatorKernel, StatsKernel>, 32, StatsKernel>;
   friend Base;
 
  public:

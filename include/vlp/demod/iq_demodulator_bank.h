@@ -18,6 +18,7 @@
 #include <stdint.h>
 
 #include "vlp/demod/bank_config.h"
+#include "vlp/demod/channel_stats.h"
 #include "vlp/demod/chunked_window_bank.h"
 #include "vlp/demod/mix_kernel.h"
 #include "vlp/demod/window_result.h"
@@ -27,10 +28,10 @@
 
 namespace vlp::demod {
 
-template <class MixKernel>
+template <class MixKernel, class StatsKernel = PortableChannelStats>
 class BasicIqDemodulatorBank
-    : public ChunkedWindowBank<BasicIqDemodulatorBank<MixKernel>, 256> {
-  using Base = ChunkedWindowBank<BasicIqDemodulatorBank<MixKernel>, 256>;
+    : public ChunkedWindowBank<BasicIqDemodulatorBank<MixKernel, StatsKernel>, 256, StatsKernel> {
+  using Base = ChunkedWindowBank<BasicIqDemodulatorBank<MixKernel, StatsKernel>, 256, StatsKernel>;
   friend Base;
 
  public:

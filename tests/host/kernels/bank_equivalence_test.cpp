@@ -10,6 +10,7 @@
 
 #include "vlp/demod/goertzel_bank.h"
 #include "vlp/demod/iq_demodulator_bank.h"
+#include "vlp/kernels/avx2_channel_stats.h"
 #include "vlp/kernels/avx2_mix_kernel.h"
 #include "vlp/kernels/avx2_resonator_kernel.h"
 #include "vlp/kernels/kernel_selection.h"
@@ -118,7 +119,7 @@ TEST(Avx2Banks, IqBankSameWindowsAsPortable) {
     SCOPED_TRACE(::testing::Message() << "K = " << k);
     const auto frames = Capture(k, 16000, static_cast<uint32_t>(k));
     const demod::BankConfig config = Config(k, -32768, 32767);
-    ExpectSameResults(RunBank<demod::BasicIqDemodulatorBank<Avx2MixKernel>>(config, frames),
+    ExpectSameResults(RunBank<demod::BasicIqDemodulatorBank<Avx2MixKernel, Avx2ChannelStats>>(config, frames),
                       RunBank<demod::IqDemodulatorBank>(config, frames));
   }
 }
@@ -129,7 +130,7 @@ TEST(Avx2Banks, GoertzelBankSameWindowsAsPortable) {
     SCOPED_TRACE(::testing::Message() << "K = " << k);
     const auto frames = Capture(k, 16000, static_cast<uint32_t>(k));
     const demod::BankConfig config = Config(k, -32768, 32767);
-    ExpectSameResults(RunBank<demod::BasicGoertzelBank<Avx2ResonatorKernel>>(config, frames),
+    ExpectSameResults(RunBank<demod::BasicGoertzelBank<Avx2ResonatorKernel, Avx2ChannelStats>>(config, frames),
                       RunBank<demod::GoertzelBank>(config, frames));
   }
 }
@@ -143,7 +144,7 @@ TEST(Avx2Banks, GoertzelBankTwelveBitRails) {
     const demod::BankConfig config = Config(k, -2048, 2047);
     const auto want = RunBank<demod::GoertzelBank>(config, frames);
     ASSERT_EQ(want[0].reference_scale, 1u << 9);
-    ExpectSameResults(RunBank<demod::BasicGoertzelBank<Avx2ResonatorKernel>>(config, frames), want);
+    ExpectSameResults(RunBank<demod::BasicGoertzelBank<Avx2ResonatorKernel, Avx2ChannelStats>>(config, frames), want);
   }
 }
 

@@ -42,7 +42,8 @@ std::vector<AdcFrame> RandomFrames(size_t n, uint32_t seed) {
 TEST(Avx2ChannelStats, EveryLengthAndOffsetAnyRails) {
   SKIP_WITHOUT_AVX2();
   const auto frames = RandomFrames(300 + 4, 3);
-  const int16_t rails[][2] = {{-32768, 32767}, {-2048, 2047}, {0, 0}, {32767, -32768}, {-32767, 32766}};
+  // Rails as Validate() accepts them (clip_low < clip_high).
+  const int16_t rails[][2] = {{-32768, 32767}, {-2048, 2047}, {0, 1}, {-1, 0}, {-32767, 32766}};
   for (const auto& r : rails)
     for (size_t offset = 0; offset < 4; ++offset)
       for (size_t n = 0; n <= 300; ++n) ExpectSame(frames.data() + offset, n, r[0], r[1]);
