@@ -1,9 +1,11 @@
-// Broadband SNR of one emitter in a window, in centi-dB, with the paper's
+// Broadband SNR of each emitter in a window, in centi-dB, with the paper's
 // convention "SNR in dB over BW = fs/2" (Appendix A): the emitter's signal
 // power summed over the four channels over the residual noise power (window
 // variance of each channel minus every emitter's tone power, summed over the
 // channels). Unmodelled interferers (ambient flicker) count as noise.
 // Window-rate double arithmetic with + - * / only: bit-exact on MCU and host.
+// The noise is computed once per window (WindowNoise), then each emitter's
+// SNR from it: O(K) per window.
 #pragma once
 
 #include <stdint.h>
@@ -32,28 +34,49 @@ inline double TonePower(const demod::EmitterIq& e, double weight_sum, uint32_t s
   return p;
 }
 
-inline int16_t SnrCentiDb(const demod::WindowResult& r, size_t k) {
+struct WindowNoise {
+  double noise = 0;                          // LSB^2, summed over channels
+  double tone[demod::kMaxEmitters] = {};     // each emitter's tone power
+  bool valid = false;                        // fewer than 2 samples: no estimate
+};
+
+inline WindowNoise EstimateWindowNoise(const demod::WindowResult& r) {
+  WindowNoise w;
   const uint32_t n = r.effective_samples();
-  if (n < 2) return kSnrFloorCb;
+  if (n < 2 || r.weight_sum_q15 == 0) return w;
   double variance = 0;
   for (size_t c = 0; c < kChannels; ++c) {
     const double mean = static_cast<double>(r.stats[c].sum) / n;
     variance += static_cast<double>(r.stats[c].sum_sq) / n - mean * mean;
   }
   double tones = 0;
-  for (size_t j = 0; j < r.num_emitters; ++j) tones += TonePower(r.emitter[j], r.weight_sum(), r.reference_scale);
-  const double signal = TonePower(r.emitter[k], r.weight_sum(), r.reference_scale);
+  for (size_t k = 0; k < r.num_emitters; ++k) {
+    w.tone[k] = TonePower(r.emitter[k], r.weight_sum(), r.reference_scale);
+    tones += w.tone[k];
+  }
   // The noise left after the tones are removed; floor at the ADC's own
   // quantisation noise (1/12 LSB^2 per channel) so that a clean simulated
   // tone gives a finite number.
-  double noise = variance - tones;
+  w.noise = variance - tones;
   const double quantisation = kChannels / 12.0;
-  if (noise < quantisation) noise = quantisation;
-  if (!(signal > 0)) return kSnrFloorCb;
-  const double cb = 1000.0 * fixed::DeterministicLog10(signal / noise);
+  if (w.noise < quantisation) w.noise = quantisation;
+  w.valid = true;
+  return w;
+}
+
+inline int16_t SnrCentiDb(const WindowNoise& w, size_t k) {
+  const double signal = w.tone[k];
+  if (!w.valid || !(signal > 0)) return kSnrFloorCb;
+  const double cb = 1000.0 * fixed::DeterministicLog10(signal / w.noise);
   if (cb >= kSnrCeilingCb) return kSnrCeilingCb;
   if (cb <= kSnrFloorCb) return kSnrFloorCb;
   return static_cast<int16_t>(cb >= 0 ? cb + 0.5 : cb - 0.5);
+}
+
+// One emitter's SNR (computes the window's noise; prefer EstimateWindowNoise
+// once per window when all emitters are wanted).
+inline int16_t SnrCentiDb(const demod::WindowResult& r, size_t k) {
+  return SnrCentiDb(EstimateWindowNoise(r), k);
 }
 
 }  // namespace vlp::impact

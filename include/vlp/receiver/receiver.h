@@ -40,6 +40,7 @@ inline Measurement MakeMeasurement(const demod::WindowResult& r, const ReceiverC
   uint16_t window_flags = 0;
   if (r.clipped_samples > 0) window_flags |= kFlagClipped;
   if (r.missing_samples > 0) window_flags |= kFlagOverrun;
+  const impact::WindowNoise noise = impact::EstimateWindowNoise(r);
   for (size_t k = 0; k < r.num_emitters; ++k) {
     const demod::EmitterIq& e = r.emitter[k];
     EmitterMeasurement& out = m.emitter[k];
@@ -55,7 +56,7 @@ inline Measurement MakeMeasurement(const demod::WindowResult& r, const ReceiverC
       total.q += z.q;
     }
     out.amplitude_q8 = demod::AmplitudeQ8(total, r.weight_sum_q15, r.reference_scale);
-    out.snr_cb = impact::SnrCentiDb(r, k);
+    out.snr_cb = impact::SnrCentiDb(noise, k);
     uint16_t flags = window_flags;
     if (!p.valid) flags |= kFlagInvalid;
     if (out.amplitude_q8 < cfg.min_amplitude_q8 || out.snr_cb < cfg.min_snr_cb)

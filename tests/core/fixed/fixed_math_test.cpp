@@ -48,7 +48,7 @@ TEST(FixedMath, RoundDivAndShift) {
 }
 
 TEST(FixedMath, DeterministicLog10MatchesLibm) {
-  for (double x : {1e-9, 0.5, 1.0, 2.0, 3.0, 10.0, 12345.678, 1e12}) {
+  for (double x : {1e-310, 1e-9, 0.5, 0.7071, 1.0, 1.4143, 2.0, 3.0, 10.0, 12345.678, 1e12, 1e300}) {
     EXPECT_NEAR(DeterministicLog10(x), std::log10(x), 1e-12) << x;
   }
   EXPECT_EQ(DeterministicLog10(0.0), -400.0);
