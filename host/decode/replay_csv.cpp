@@ -10,7 +10,7 @@ namespace vlp::decode {
 std::string FormatReplayRow(const ReplayRow& r) {
   char line[256];
   const double t_s = static_cast<double>(r.first_sample) / r.sample_rate_hz;
-  std::snprintf(line, sizeof(line), "%" PRIu32 ",%.9f,%u,%.6f,%.6f,%.6f,%.6f,%.2f,%u", r.window, t_s,
+  std::snprintf(line, sizeof(line), "%" PRIu32 ",%.9f,%u,%.6f,%.6f,%.6f,%.8f,%.2f,%u", r.window, t_s,
                 static_cast<unsigned>(r.emitter), r.frequency_mhz / 1000.0, r.x_nm * 1e-6,
                 r.y_nm * 1e-6, r.amplitude_q8 / 256.0, r.snr_cb / 100.0,
                 static_cast<unsigned>(r.flags));

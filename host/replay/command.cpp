@@ -57,6 +57,9 @@ vlp::CommandRegistrar registrar("replay", [](CLI::App& app) {
   sub->add_option("capture", args->options.capture_path, "Capture file (.wav, or .raw/.bin + sidecar .toml)")
       ->required();
   sub->add_option("--config", args->options.config_path, "receiver.toml")->required();
+  sub->footer(
+      "Environment: VLP_KERNEL=auto|portable|avx2 picks the fixed-point kernels (identical output;\n"
+      "default: the fastest this CPU has).");
   sub->add_option("--out", args->out_path, "Output file (default: stdout)");
   sub->add_option("--format", args->format, "csv or jsonl")->check(CLI::IsMember({"csv", "jsonl"}));
   sub->add_option("--sample-rate", args->sample_rate_hz, "Sample rate in Hz (raw captures; must match a WAV)")

@@ -13,7 +13,7 @@ function(vlp_firmware_cases kind runner tools)
     set(exact_rate 100)
   else()
     set(run_arg --qemu ${runner})
-    set(overrun_rate 300)       # DMA at 3x fs: the loop cannot follow
+    set(overrun_rate 2000)      # DMA at 20x fs: the loop cannot follow
     # The exactness cases must not overrun: DMA at 1/10 of fs (virtual time
     # is free with -icount sleep=off). Real-time load: tools/bench-firmware.
     set(exact_rate 10)
