@@ -45,8 +45,8 @@ void AppendPacket(std::string& s, const uint8_t* frame, size_t n) {
 
 const char* kExpected =
     "window,t_s,emitter,frequency_hz,x_mm,y_mm,amplitude,snr_db,flags\n"
-    "3,0.003000000,1,50000.000000,1.234567,-0.000089,1000.003906,45.67,0\n"
-    "3,0.003000000,7,70000.500000,-4.500000,4.500000,0.011719,-0.05,6\n";
+    "3,0.003000000,1,50000.000000,1.234567,-0.000089,1000.00390625,45.67,0\n"
+    "3,0.003000000,7,70000.500000,-4.500000,4.500000,0.01171875,-0.05,6\n";
 
 TEST(ReplayCsv, ExactDecimalForms) {
   ReplayRow row;
@@ -60,7 +60,7 @@ TEST(ReplayCsv, ExactDecimalForms) {
   row.amplitude_q8 = 1;
   row.snr_cb = -32768;
   row.flags = 15;
-  EXPECT_EQ(FormatReplayRow(row), "12,0.120000000,2,6000.000000,-0.000001,2147.483647,0.003906,-327.68,15");
+  EXPECT_EQ(FormatReplayRow(row), "12,0.120000000,2,6000.000000,-0.000001,2147.483647,0.00390625,-327.68,15");
 }
 
 TEST(DecodeUart, StreamToReplayCsv) {
