@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace vlp::locate {
 namespace {
@@ -155,13 +156,12 @@ Fix LocateTwoEmitters(const ReceiverModel& model, EmitterObservation a, EmitterO
   return Refine<4, 3>(model, obs, 2, z, yaw, Eigen::Vector3d(p.x(), p.y(), yaw));
 }
 
-Fix LocateFullPose(const ReceiverModel& model, std::vector<EmitterObservation> obs) {
+namespace {
+
+// The two emitters farthest apart horizontally: the best-conditioned pair
+// for an initial guess.
+std::pair<int, int> MostSeparatedPair(const std::vector<EmitterObservation>& obs) {
   const int n = static_cast<int>(obs.size());
-  if (n < 3) return Failure("full pose needs at least 3 emitters", n);
-  std::string why;
-  for (auto& o : obs)
-    if (!Prepare(model, &o, &why)) return Failure(why, n);
-  // Initial guess: the most separated pair, level receiver, computed height.
   int best_i = 0, best_j = 1;
   double best = -1;
   for (int i = 0; i < n; ++i)
@@ -170,6 +170,19 @@ Fix LocateFullPose(const ReceiverModel& model, std::vector<EmitterObservation> o
       const double dy = obs[i].emitter_mm[1] - obs[j].emitter_mm[1];
       if (dx * dx + dy * dy > best) best = dx * dx + dy * dy, best_i = i, best_j = j;
     }
+  return {best_i, best_j};
+}
+
+}  // namespace
+
+Fix LocateFullPose(const ReceiverModel& model, std::vector<EmitterObservation> obs) {
+  const int n = static_cast<int>(obs.size());
+  if (n < 3) return Failure("full pose needs at least 3 emitters", n);
+  std::string why;
+  for (auto& o : obs)
+    if (!Prepare(model, &o, &why)) return Failure(why, n);
+  // Initial guess: the most separated pair, level receiver, computed height.
+  const auto [best_i, best_j] = MostSeparatedPair(obs);
   LocateOptions pair_options;
   pair_options.height_mode = HeightMode::kComputed;
   const Fix guess = LocateTwoEmitters(model, obs[best_i], obs[best_j], pair_options);
@@ -185,14 +198,7 @@ Fix LocateLevel(const ReceiverModel& model, std::vector<EmitterObservation> obs,
   std::string why;
   for (auto& o : obs)
     if (!Prepare(model, &o, &why)) return Failure(why, n);
-  int best_i = 0, best_j = 1;
-  double best = -1;
-  for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j) {
-      const double dx = obs[i].emitter_mm[0] - obs[j].emitter_mm[0];
-      const double dy = obs[i].emitter_mm[1] - obs[j].emitter_mm[1];
-      if (dx * dx + dy * dy > best) best = dx * dx + dy * dy, best_i = i, best_j = j;
-    }
+  const auto [best_i, best_j] = MostSeparatedPair(obs);
   const Fix guess = LocateTwoEmitters(model, obs[best_i], obs[best_j], options);
   if (!guess.ok) return Failure("initial guess failed: " + guess.error, n);
   const auto& g = guess.pose;
