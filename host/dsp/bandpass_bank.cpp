@@ -78,14 +78,9 @@ void BandPassBank::Process(const AdcFrame* frames, size_t n, const HostWindowSin
 
 void BandPassBank::EmitWindow(const HostWindowSink& sink) {
   const uint32_t n = config_.window_samples;
-  HostWindow w;
-  w.window_index = next_window_;
-  w.first_sample = next_window_ * n;
-  w.window_samples = n;
-  w.num_emitters = config_.emitters.size();
+  HostWindow w = StartHostWindow(config_, next_window_);
   for (size_t k = 0; k < w.num_emitters; ++k) {
     HostEmitterWindow& e = w.emitter[k];
-    e.id = config_.emitters[k].id;
     for (size_t c = 0; c < kChannels; ++c) {
       const double ms = sum_sq_[k * kChannels + c] / n;
       e.channel_amplitude[c] = std::sqrt(2 * ms);  // peak = sqrt(2) RMS

@@ -43,11 +43,7 @@ void FftBank::Process(const AdcFrame* frames, size_t n, const HostWindowSink& si
 
 void FftBank::EmitWindow(const HostWindowSink& sink) {
   const uint32_t n = config_.window_samples;
-  HostWindow w;
-  w.window_index = next_window_;
-  w.first_sample = next_window_ * n;
-  w.window_samples = n;
-  w.num_emitters = config_.emitters.size();
+  HostWindow w = StartHostWindow(config_, next_window_);
   std::complex<double> z[demod::kMaxEmitters][kChannels];
   auto* spectrum = static_cast<fftw_complex*>(spectrum_);
   for (size_t c = 0; c < kChannels; ++c) {
@@ -56,7 +52,6 @@ void FftBank::EmitWindow(const HostWindowSink& sink) {
   }
   for (size_t k = 0; k < w.num_emitters; ++k) {
     HostEmitterWindow& e = w.emitter[k];
-    e.id = config_.emitters[k].id;
     // A tone A cos(.) gives |X_k| = A N / 2 (A N at the Nyquist bin).
     const double scale = bins_[k] == n / 2 && n % 2 == 0 ? 1.0 / n : 2.0 / n;
     std::complex<double> total = 0;

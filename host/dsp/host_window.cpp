@@ -4,6 +4,16 @@
 
 namespace vlp::dsp {
 
+HostWindow StartHostWindow(const HostBankConfig& config, uint64_t window_index) {
+  HostWindow w;
+  w.window_index = window_index;
+  w.first_sample = window_index * config.window_samples;
+  w.window_samples = config.window_samples;
+  w.num_emitters = config.emitters.size();
+  for (size_t k = 0; k < w.num_emitters; ++k) w.emitter[k].id = config.emitters[k].id;
+  return w;
+}
+
 HostMeasurement MeasureEmitter(const HostWindow& w, size_t k, double length_x_mm, double length_y_mm) {
   HostMeasurement m;
   const double* i = w.emitter[k].current;

@@ -139,24 +139,18 @@ void EncodeCanWindow(const WindowReport& r, bool fd, uint32_t base, Send&& send)
     f.size = 8;
     send(static_cast<const CanFrame&>(f));
   }
-  {
+  // The counters: two classic frames of two u32 each.
+  auto send_words = [&](uint32_t id, uint32_t a, uint32_t b) {
     CanFrame g;
     ByteWriter w(g.data, 8);
-    w.U32(r.overruns_total);
-    w.U32(r.dropped_frames);
-    g.id = base + kCanCounters;
+    w.U32(a);
+    w.U32(b);
+    g.id = id;
     g.size = 8;
     send(static_cast<const CanFrame&>(g));
-  }
-  {
-    CanFrame g;
-    ByteWriter w(g.data, 8);
-    w.U32(r.clipped_samples);
-    w.U32(r.missing_samples);
-    g.id = base + kCanSamples;
-    g.size = 8;
-    send(static_cast<const CanFrame&>(g));
-  }
+  };
+  send_words(base + kCanCounters, r.overruns_total, r.dropped_frames);
+  send_words(base + kCanSamples, r.clipped_samples, r.missing_samples);
   for (uint8_t s = 0; s < k; ++s) {
     const EmitterReport& e = r.emitter[s];
     CanFrame p;

@@ -51,6 +51,10 @@ struct HostWindow {
 
 using HostWindowSink = std::function<void(const HostWindow&)>;
 
+// A window's header (index, first sample, length, emitter ids) for a bank
+// with this configuration; the bank fills in the currents.
+HostWindow StartHostWindow(const HostBankConfig& config, uint64_t window_index);
+
 // Per-emitter result in the units `vlp replay` prints.
 struct HostMeasurement {
   bool valid = false;  // currents sum to > 0
