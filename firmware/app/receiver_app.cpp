@@ -117,9 +117,9 @@ int RunReceiverApp(AppRing& ring) {
     return 2;
   }
   if (app_config.method == protocol::Method::kIq)
-    RunLoop(Construct<Receiver<demod::BasicIqDemodulatorBank<BoardMixKernel>>>(rc), ring);
+    RunLoop(Construct<Receiver<demod::BasicIqDemodulatorBank<BoardMixKernel, BoardChannelStats>>>(rc), ring);
   else
-    RunLoop(Construct<Receiver<demod::BasicGoertzelBank<BoardResonatorKernel>>>(rc), ring);
+    RunLoop(Construct<Receiver<demod::BasicGoertzelBank<BoardResonatorKernel, BoardChannelStats>>>(rc), ring);
   LogSummary();
   return 0;
 }

@@ -1,32 +1,49 @@
-// vlp_smlald_mix_aligned(x, cos, sin, quads, sums): sums[0] = sum x*cos,
-// sums[1] = sum x*sin over 4*quads samples; all pointers word-aligned,
-// quads >= 1. Every general register but sp/pc is in use.
+// vlp_smlald_mix_paired(x, ref, quads, sums): sums[0] = sum x*cos,
+// sums[1] = sum x*sin over 4*quads samples, quads >= 1; x and ref
+// word-aligned, ref a PairedReferenceTable from an even position. Every
+// general register but sp/pc is in use (r3 is saved for the result pointer).
 asm(R"(
   .syntax unified
   .thumb
-  .section .text.vlp_smlald_mix_aligned,"ax",%progbits
-  .global vlp_smlald_mix_aligned
-  .type vlp_smlald_mix_aligned, %function
+  .section .text.vlp_smlald_mix_paired,"ax",%progbits
+  .global vlp_smlald_mix_paired
+  .type vlp_smlald_mix_paired, %function
   .thumb_func
-vlp_smlald_mix_aligned:
-  push {r4-r11, lr}
+vlp_smlald_mix_paired:
+  push {r3-r11, lr}
   movs r4, #0
   movs r5, #0
   movs r6, #0
   movs r7, #0
+  and r3, r2, #3
+  lsrs r2, r2, #2
+  beq 2f
 1:
+  .rept 4
   ldm r0!, {r8, r9}
-  ldm r1!, {r10, r11}
-  ldm r2!, {r12, lr}
+  ldm r1!, {r10, r11, r12, lr}
   smlald r4, r5, r8, r10
-  smlald r6, r7, r8, r12
-  smlald r4, r5, r9, r11
+  smlald r6, r7, r8, r11
+  smlald r4, r5, r9, r12
+  smlald r6, r7, r9, lr
+  .endr
+  subs r2, r2, #1
+  bne 1b
+2:
+  cbz r3, 4f
+3:
+  ldm r0!, {r8, r9}
+  ldm r1!, {r10, r11, r12, lr}
+  smlald r4, r5, r8, r10
+  smlald r6, r7, r8, r11
+  smlald r4, r5, r9, r12
   smlald r6, r7, r9, lr
   subs r3, r3, #1
-  bne 1b
-  ldr r0, [sp, #36]
-  strd r4, r5, [r0]
-  strd r6, r7, [r0, #8]
-  pop {r4-r11, pc}
-  .size vlp_smlald_mix_aligned, .-vlp_smlald_mix_aligned
+  bne 3b
+4:
+  ldr r3, [sp]
+  strd r4, r5, [r3]
+  strd r6, r7, [r3, #8]
+  pop {r3-r11, pc}
+  .size vlp_smlald_mix_paired, .-vlp_smlald_mix_paired
 )");

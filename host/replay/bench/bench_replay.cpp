@@ -79,7 +79,8 @@ struct Banks {
 // Kernels that do no work (the compiler must still produce what they would
 // read): the bank with them costs everything but the kernel, the ceiling any
 // kernel can reach inside this bank.
-struct NoMixKernel {
+struct NoMixKernel : vlp::demod::SplitTableMixKernel<NoMixKernel> {
+  using SplitTableMixKernel::Mix;
   __attribute__((noinline)) static vlp::demod::DotPair Mix(const int16_t* x, const int16_t*, const int16_t*, size_t) {
     asm volatile("" : : "r"(x) : "memory");
     return {};

@@ -20,16 +20,27 @@ inline uint32_t MagnitudeShifted(const ChannelIq& z, int* shift) {
   return fixed::Isqrt64(i * i + q * q);
 }
 
-// Peak amplitude in LSB, Q8: round(2 |Z| 256 / (W scale)), W the window's
-// weight sum (Q15). Window-rate IEEE double with + * / only: m << s is
-// exact in double, so every target rounds the same.
-inline uint32_t AmplitudeQ8(const ChannelIq& z, uint64_t weight_sum_q15, uint32_t scale) {
+// The factor from |Z| to the peak amplitude in LSB, Q8: 2 * 256 / (W scale),
+// W the window's weight sum (weight_sum_q15 / 2^15); 0 for an empty window.
+// Once per window: a division is ~600 instructions of soft double on an MCU.
+inline double AmplitudeQ8Factor(uint64_t weight_sum_q15, uint32_t scale) {
   if (weight_sum_q15 == 0 || scale == 0) return 0;
+  return 512.0 * 32768.0 / (static_cast<double>(weight_sum_q15) * static_cast<double>(scale));
+}
+
+// round(|Z| factor). Window-rate IEEE double with + * only: m << s is exact
+// in double, so every target rounds the same.
+inline uint32_t AmplitudeQ8(const ChannelIq& z, double factor) {
+  if (!(factor > 0)) return 0;
   int s = 0;
   const uint32_t magnitude = MagnitudeShifted(z, &s);  // sets s: a statement of its own
   const double m = static_cast<double>(magnitude) * static_cast<double>(uint64_t{1} << s);
-  const double q8 = m * 512.0 * 32768.0 / (static_cast<double>(weight_sum_q15) * scale) + 0.5;
+  const double q8 = m * factor + 0.5;
   return q8 >= 4294967295.0 ? 0xFFFFFFFFu : static_cast<uint32_t>(q8);
+}
+
+inline uint32_t AmplitudeQ8(const ChannelIq& z, uint64_t weight_sum_q15, uint32_t scale) {
+  return AmplitudeQ8(z, AmplitudeQ8Factor(weight_sum_q15, scale));
 }
 
 }  // namespace vlp::demod

@@ -38,10 +38,26 @@ inline uint32_t AccumulateChannelStats(const AdcFrame* frames, size_t n, int16_t
   return static_cast<uint32_t>(n * kChannels) - inside;
 }
 
-// The default StatsKernel of the banks.
+// Channel c of frame t to channel0[c * stride + t]: the IQ bank's
+// channel-major chunk buffer.
+inline void SplitChannels(const AdcFrame* frames, size_t n, int16_t* channel0, size_t stride) {
+  for (size_t t = 0; t < n; ++t) {
+    for (size_t c = 0; c < kChannels; ++c) channel0[c * stride + t] = frames[t].ch[c];
+  }
+}
+
+// The default StatsKernel of the banks. A StatsKernel has
+//   Accumulate(frames, n, clip_low, clip_high, stats) -> clipped count, and
+//   SplitAndAccumulate(frames, n, channel0, stride, clip_low, clip_high, stats):
+//     the same, and SplitChannels in the same pass where a kernel can.
 struct PortableChannelStats {
   static uint32_t Accumulate(const AdcFrame* frames, size_t n, int16_t clip_low, int16_t clip_high,
                              ChannelStats stats[kChannels]) {
+    return AccumulateChannelStats(frames, n, clip_low, clip_high, stats);
+  }
+  static uint32_t SplitAndAccumulate(const AdcFrame* frames, size_t n, int16_t* channel0, size_t stride,
+                                     int16_t clip_low, int16_t clip_high, ChannelStats stats[kChannels]) {
+    SplitChannels(frames, n, channel0, stride);
     return AccumulateChannelStats(frames, n, clip_low, clip_high, stats);
   }
 };

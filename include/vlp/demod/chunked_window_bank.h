@@ -6,10 +6,12 @@
 // A bank derives from ChunkedWindowBank<Bank, kChunkFrames, StatsKernel>
 // (CRTP; StatsKernel as PortableChannelStats in channel_stats.h) and
 // provides:
-//   void MixSegment(const AdcFrame* frames, uint32_t len, const int32_t* weights,
-//                   uint32_t chunk_position);
+//   uint32_t MixSegment(const AdcFrame* frames, uint32_t len, const int32_t* weights,
+//                       uint32_t chunk_position);
 //       add len frames to the open chunk; weights[u] (Q15) when the segment is
-//       tapered, nullptr when every weight is 1;
+//       tapered, nullptr when every weight is 1; add the raw frames to the
+//       statistics (AccumulateStats, or SplitAndAccumulateStats where the
+//       bank wants the channels apart) and return their clipped count;
 //   void CloseChunk(uint32_t chunk_start, uint32_t chunk_length);
 //       add the chunk's contribution to window_sums() and restart the chunk;
 //   uint32_t reference_scale() const;   see WindowResult
@@ -49,17 +51,13 @@ class ChunkedWindowBank {
       if (chunk_position_ == 0) chunk_start_ = static_cast<uint32_t>(clock_.now());
       const int32_t* weights = nullptr;
       if (taper_.tapered(position)) {
-        for (uint32_t u = 0; u < len; ++u) {
-          weights_[u] = taper_.WeightQ15(position + u);
-          weight_sum_q15_ += static_cast<uint32_t>(weights_[u]);
-        }
+        FillWeights(position, len);
         weights = weights_;
       } else {
         weight_sum_q15_ += uint64_t{len} * WindowTaper::kUnitWeightQ15;
       }
-      bank().MixSegment(frames, len, weights, chunk_position_);
+      clipped_ += bank().MixSegment(frames, len, weights, chunk_position_);
       chunk_position_ += len;
-      clipped_ += StatsKernel::Accumulate(frames, len, config_.clip_low, config_.clip_high, stats_);
       clock_.Advance(len, true);
       frames += len;
       n -= len;
@@ -85,7 +83,21 @@ class ChunkedWindowBank {
     config_ = config;
     clock_ = WindowClock(config.window_samples);
     taper_ = WindowTaper(config.window_samples, config.taper_permille);
+    const uint32_t t = taper_.taper_samples();
+    taper_table_length_ = t <= kTaperTableMax ? t : 0;
+    for (uint32_t p = 0; p < taper_table_length_; ++p)
+      taper_table_[p] = static_cast<int16_t>(taper_.WeightQ15(p));
     ClearWindow();
+  }
+
+  // The raw frames' statistics; returns their clipped channel-samples.
+  uint32_t AccumulateStats(const AdcFrame* frames, uint32_t len) {
+    return StatsKernel::Accumulate(frames, len, config_.clip_low, config_.clip_high, stats_);
+  }
+  // The same, and channel c of frame t to channel0[c * stride + t].
+  uint32_t SplitAndAccumulateStats(const AdcFrame* frames, uint32_t len, int16_t* channel0, size_t stride) {
+    return StatsKernel::SplitAndAccumulate(frames, len, channel0, stride, config_.clip_low, config_.clip_high,
+                                           stats_);
   }
 
   // The window's complex sums Z, per emitter and channel.
@@ -93,6 +105,25 @@ class ChunkedWindowBank {
 
  private:
   Bank& bank() { return static_cast<Bank&>(*this); }
+
+  // weights_[u] = the taper's weight at position + u (a tapered segment:
+  // one zone). From the table of the rising zone where it fits (the falling
+  // zone is its mirror), else computed: the same numbers either way.
+  void FillWeights(uint32_t position, uint32_t len) {
+    const uint32_t t = taper_.taper_samples();
+    uint64_t sum = 0;
+    if (taper_table_length_ == t && t > 0) {
+      if (position < t) {
+        for (uint32_t u = 0; u < len; ++u) sum += static_cast<uint32_t>(weights_[u] = taper_table_[position + u]);
+      } else {
+        const uint32_t mirror = clock_.window_samples() - 1 - position;
+        for (uint32_t u = 0; u < len; ++u) sum += static_cast<uint32_t>(weights_[u] = taper_table_[mirror - u]);
+      }
+    } else {
+      for (uint32_t u = 0; u < len; ++u) sum += static_cast<uint32_t>(weights_[u] = taper_.WeightQ15(position + u));
+    }
+    weight_sum_q15_ += sum;
+  }
 
   void CloseOpenChunk() {
     if (chunk_position_ == 0) return;
@@ -111,11 +142,12 @@ class ChunkedWindowBank {
     r.reference_scale = bank().reference_scale();
     r.weight_sum_q15 = weight_sum_q15_;
     r.num_emitters = config_.num_emitters;
+    const double amplitude_factor = AmplitudeQ8Factor(r.weight_sum_q15, r.reference_scale);
     for (size_t k = 0; k < config_.num_emitters; ++k) {
       r.emitter[k].id = config_.emitter[k].id;
       for (size_t c = 0; c < kChannels; ++c) {
         r.emitter[k].channel[c] = sums_[k][c];
-        r.emitter[k].amplitude_q8[c] = AmplitudeQ8(sums_[k][c], r.weight_sum_q15, r.reference_scale);
+        r.emitter[k].amplitude_q8[c] = AmplitudeQ8(sums_[k][c], amplitude_factor);
       }
     }
     for (size_t c = 0; c < kChannels; ++c) r.stats[c] = stats_[c];
@@ -138,6 +170,11 @@ class ChunkedWindowBank {
   WindowTaper taper_{};
   ChannelIq sums_[kMaxEmitters][kChannels] = {};
   ChannelStats stats_[kChannels] = {};
+  // The rising taper's weights, for tapers up to kTaperTableMax samples (10 %
+  // of windows up to 40 960 samples); longer ones are computed per sample.
+  static constexpr uint32_t kTaperTableMax = 2048;
+  int16_t taper_table_[kTaperTableMax] = {};
+  uint32_t taper_table_length_ = 0;
   int32_t weights_[kChunk] = {};
   uint64_t weight_sum_q15_ = 0;
   uint32_t clipped_ = 0;

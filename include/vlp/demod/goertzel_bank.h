@@ -107,8 +107,8 @@ class BasicGoertzelBank
  private:
   // The resonators' input (held at the rails, weighted, in Q(F)), then the
   // resonators over it.
-  void MixSegment(const AdcFrame* frames, uint32_t len, const int32_t* weights,
-                  uint32_t /*chunk_position*/) {
+  uint32_t MixSegment(const AdcFrame* frames, uint32_t len, const int32_t* weights,
+                      uint32_t /*chunk_position*/) {
     const int shift = input_shift_;
     if (weights != nullptr) {
       for (uint32_t t = 0; t < len; ++t) {
@@ -123,6 +123,7 @@ class BasicGoertzelBank
       }
     }
     ResonatorKernel::Run(input_, len, two_cos_q30_, s1_, s2_, num_emitters_ * kChannels);
+    return Base::AccumulateStats(frames, len);
   }
 
   int32_t Clamp(int32_t v) const { return v < clip_low_ ? clip_low_ : (v > clip_high_ ? clip_high_ : v); }

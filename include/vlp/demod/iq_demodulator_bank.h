@@ -10,7 +10,7 @@
 //
 // Formats (docs/fixed-point.md):
 //   samples  int16 (tapered ones rounded from x * w_Q15);  reference tables
-//   Q15 (peak 32767);  chunk sums int64 (< 2^38);  rotation phasors Q30;
+//   Q15 (peak 32767);  chunk sums int64 (< 2^40);  rotation phasors Q30;
 //   window sums int64, |I|,|Q| <= 2^15 * 32767 * 2^20 < 2^50 for N <= 2^20.
 #pragma once
 
@@ -28,15 +28,21 @@
 
 namespace vlp::demod {
 
+// 1024-sample chunks: the rotation at each chunk's end (16 64x32-bit
+// products per emitter) is then a small share of an MCU's time, and the
+// tables stay at 4 KiB per emitter.
+inline constexpr uint32_t kIqChunkFrames = 1024;
+
 template <class MixKernel, class StatsKernel = PortableChannelStats>
 class BasicIqDemodulatorBank
-    : public ChunkedWindowBank<BasicIqDemodulatorBank<MixKernel, StatsKernel>, 256, StatsKernel> {
-  using Base = ChunkedWindowBank<BasicIqDemodulatorBank<MixKernel, StatsKernel>, 256, StatsKernel>;
+    : public ChunkedWindowBank<BasicIqDemodulatorBank<MixKernel, StatsKernel>, kIqChunkFrames, StatsKernel> {
+  using Base = ChunkedWindowBank<BasicIqDemodulatorBank<MixKernel, StatsKernel>, kIqChunkFrames, StatsKernel>;
   friend Base;
 
  public:
   using Base::kChunkFrames;
   static constexpr uint32_t kReferenceScale = 32767;  // Q15 peak of the tables
+  using Reference = typename MixKernel::template Reference<kChunkFrames>;
 
   BasicIqDemodulatorBank() = default;
   // config must pass Validate(); it is copied.
@@ -50,8 +56,7 @@ class BasicIqDemodulatorBank
       nco::Nco nco(word_[k]);
       for (uint32_t u = 0; u < kChunkFrames; ++u) {
         const nco::CosSin cs = nco.Next();
-        ref_cos_[k][u] = nco::RoundQ30ToQ15(cs.cos);
-        ref_sin_[k][u] = nco::RoundQ30ToQ15(cs.sin);
+        ref_[k].Set(u, nco::RoundQ30ToQ15(cs.cos), nco::RoundQ30ToQ15(cs.sin));
       }
     }
     for (auto& e : partial_)
@@ -61,28 +66,27 @@ class BasicIqDemodulatorBank
   uint32_t reference_scale() const { return kReferenceScale; }
 
  private:
-  // Mixes len samples into the open chunk's partial sums, with the reference
-  // tables from the chunk's current position.
-  void MixSegment(const AdcFrame* frames, uint32_t len, const int32_t* weights,
-                  uint32_t chunk_position) {
+  // Splits len frames into the channel buffers at the chunk position (the
+  // tables' position too, so that a kernel sees both with one alignment),
+  // tapered where the window says, and mixes them into the open chunk's
+  // partial sums. The statistics take the raw frames.
+  uint32_t MixSegment(const AdcFrame* frames, uint32_t len, const int32_t* weights,
+                      uint32_t chunk_position) {
+    const uint32_t clipped = Base::SplitAndAccumulateStats(frames, len, &samples_[0][chunk_position], kChunkFrames);
     if (weights != nullptr) {
-      for (uint32_t u = 0; u < len; ++u) {
-        for (size_t c = 0; c < kChannels; ++c)
-          samples_[c][u] = static_cast<int16_t>((frames[u].ch[c] * weights[u] + (1 << 14)) >> 15);
-      }
-    } else {
-      for (uint32_t u = 0; u < len; ++u) {
-        for (size_t c = 0; c < kChannels; ++c) samples_[c][u] = frames[u].ch[c];
+      for (size_t c = 0; c < kChannels; ++c) {
+        int16_t* row = &samples_[c][chunk_position];
+        for (uint32_t u = 0; u < len; ++u) row[u] = static_cast<int16_t>((row[u] * weights[u] + (1 << 14)) >> 15);
       }
     }
     for (size_t k = 0; k < num_emitters_; ++k) {
       for (size_t c = 0; c < kChannels; ++c) {
-        const DotPair d = MixKernel::Mix(samples_[c], ref_cos_[k] + chunk_position,
-                                         ref_sin_[k] + chunk_position, len);
+        const DotPair d = MixKernel::Mix(&samples_[c][chunk_position], ref_[k], chunk_position, len);
         partial_[k][c].with_cos += d.with_cos;
         partial_[k][c].with_sin += d.with_sin;
       }
     }
+    return clipped;
   }
 
   // Z += (C - jS) e^{-j w t0}, t0 the chunk's first sample; w t0 mod 2^32
@@ -103,9 +107,8 @@ class BasicIqDemodulatorBank
 
   size_t num_emitters_ = 0;
   uint32_t word_[kMaxEmitters] = {};
-  int16_t ref_cos_[kMaxEmitters][kChunkFrames] = {};
-  int16_t ref_sin_[kMaxEmitters][kChunkFrames] = {};
-  int16_t samples_[kChannels][kChunkFrames] = {};
+  Reference ref_[kMaxEmitters] = {};
+  alignas(4) int16_t samples_[kChannels][kChunkFrames] = {};  // the open chunk, channel-major
   DotPair partial_[kMaxEmitters][kChannels] = {};  // the open chunk
 };
 

@@ -18,11 +18,69 @@ struct DotPair {
   int64_t with_sin = 0;
 };
 
+// One emitter's reference over a chunk, cos(w u) and sin(w u),
+// Q15, u in [0, kFrames). The layout is the kernel's choice:
+// SplitReferenceTable keeps two arrays (a SIMD load takes 16 of one);
+// PairedReferenceTable keeps {cos u, cos u+1, sin u, sin u+1} per even u, so
+// that one load gives a dual 16-bit MAC both pairs it needs.
+template <uint32_t kFrames>
+struct SplitReferenceTable {
+  int16_t cos[kFrames];
+  int16_t sin[kFrames];
+
+  void Set(uint32_t u, int16_t c, int16_t s) {
+    cos[u] = c;
+    sin[u] = s;
+  }
+  int16_t Cos(uint32_t u) const { return cos[u]; }
+  int16_t Sin(uint32_t u) const { return sin[u]; }
+};
+
+template <uint32_t kFrames>
+struct PairedReferenceTable {
+  static_assert(kFrames % 2 == 0, "pairs");
+  static constexpr uint32_t CosIndex(uint32_t u) { return 2 * (u & ~1u) + (u & 1u); }
+  alignas(4) int16_t v[2 * kFrames];
+
+  void Set(uint32_t u, int16_t c, int16_t s) {
+    v[CosIndex(u)] = c;
+    v[CosIndex(u) + 2] = s;
+  }
+  int16_t Cos(uint32_t u) const { return v[CosIndex(u)]; }
+  int16_t Sin(uint32_t u) const { return v[CosIndex(u) + 2]; }
+};
+
+// x[0..n) against the reference from position on, through any table layout.
+template <class Table>
+DotPair MixWithTable(const int16_t* x, const Table& ref, uint32_t position, size_t n) {
+  int64_t c = 0, s = 0;
+  for (size_t t = 0; t < n; ++t) {
+    c += static_cast<int32_t>(x[t]) * ref.Cos(position + static_cast<uint32_t>(t));
+    s += static_cast<int32_t>(x[t]) * ref.Sin(position + static_cast<uint32_t>(t));
+  }
+  return {c, s};
+}
+
 // The kernel interface the IQ bank is templated on (BasicIqDemodulatorBank):
-// a type with a static Mix(x, ref_cos, ref_sin, n) returning the DotPair.
-// Pointers may be at any int16 alignment. A board or the host may bring a
-// faster one; tests/core/demod compares every kernel with this one.
-struct PortableMixKernel {
+// a type with a table layout Reference<kFrames> and a static
+// Mix(x, reference, position, n) returning the DotPair. A board or the host
+// may bring a faster one; tests compare every kernel with this one.
+//
+// A kernel over two arrays, Mix(x, ref_cos, ref_sin, n) with pointers at any
+// int16 alignment, gets that interface on SplitReferenceTable from this base.
+template <class Kernel>
+struct SplitTableMixKernel {
+  template <uint32_t kFrames>
+  using Reference = SplitReferenceTable<kFrames>;
+
+  template <uint32_t kFrames>
+  static DotPair Mix(const int16_t* x, const Reference<kFrames>& ref, uint32_t position, size_t n) {
+    return Kernel::Mix(x, ref.cos + position, ref.sin + position, n);
+  }
+};
+
+struct PortableMixKernel : SplitTableMixKernel<PortableMixKernel> {
+  using SplitTableMixKernel::Mix;
   static DotPair Mix(const int16_t* x, const int16_t* ref_cos, const int16_t* ref_sin, size_t n);
 };
 

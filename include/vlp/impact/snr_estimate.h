@@ -3,7 +3,8 @@
 // power summed over the four channels over the residual noise power (window
 // variance of each channel minus every emitter's tone power, summed over the
 // channels). Unmodelled interferers (ambient flicker) count as noise.
-// Window-rate double arithmetic with + - * / only: bit-exact on MCU and host.
+// Window-rate double arithmetic with + - * / only: bit-exact on MCU and host;
+// the divisions are once per window (soft double on the MCU).
 // The noise is computed once per window (WindowNoise), then each emitter's
 // SNR from it: O(K) per window.
 #pragma once
@@ -22,13 +23,12 @@ inline constexpr int16_t kSnrCeilingCb = 20000;
 // Tone power (LSB^2) of an emitter over the four channels: sum A_c^2 / 2
 // with A_c = 2 |Z_c| / (W scale), from the full-precision sums (|i|, |q| <
 // 2^50 convert to double exactly; Q8 amplitudes would be too coarse for a
-// residual at 60 dB).
-inline double TonePower(const demod::EmitterIq& e, double weight_sum, uint32_t scale) {
-  const double norm = weight_sum * scale;
+// residual at 60 dB). inv_norm = 1 / (W scale), once per window.
+inline double TonePower(const demod::EmitterIq& e, double inv_norm) {
   double p = 0;
   for (size_t c = 0; c < kChannels; ++c) {
-    const double i = static_cast<double>(e.channel[c].i) / norm;
-    const double q = static_cast<double>(e.channel[c].q) / norm;
+    const double i = static_cast<double>(e.channel[c].i) * inv_norm;
+    const double q = static_cast<double>(e.channel[c].q) * inv_norm;
     p += 2 * (i * i + q * q);
   }
   return p;
@@ -36,6 +36,7 @@ inline double TonePower(const demod::EmitterIq& e, double weight_sum, uint32_t s
 
 struct WindowNoise {
   double noise = 0;                          // LSB^2, summed over channels
+  double inv_noise = 0;                      // 1 / noise
   double tone[demod::kMaxEmitters] = {};     // each emitter's tone power
   bool valid = false;                        // fewer than 2 samples: no estimate
 };
@@ -44,14 +45,16 @@ inline WindowNoise EstimateWindowNoise(const demod::WindowResult& r) {
   WindowNoise w;
   const uint32_t n = r.effective_samples();
   if (n < 2 || r.weight_sum_q15 == 0) return w;
+  const double inv_n = 1.0 / n;
   double variance = 0;
   for (size_t c = 0; c < kChannels; ++c) {
-    const double mean = static_cast<double>(r.stats[c].sum) / n;
-    variance += static_cast<double>(r.stats[c].sum_sq) / n - mean * mean;
+    const double mean = static_cast<double>(r.stats[c].sum) * inv_n;
+    variance += static_cast<double>(r.stats[c].sum_sq) * inv_n - mean * mean;
   }
+  const double inv_norm = 1.0 / (r.weight_sum() * r.reference_scale);
   double tones = 0;
   for (size_t k = 0; k < r.num_emitters; ++k) {
-    w.tone[k] = TonePower(r.emitter[k], r.weight_sum(), r.reference_scale);
+    w.tone[k] = TonePower(r.emitter[k], inv_norm);
     tones += w.tone[k];
   }
   // The noise left after the tones are removed; floor at the ADC's own
@@ -60,6 +63,7 @@ inline WindowNoise EstimateWindowNoise(const demod::WindowResult& r) {
   w.noise = variance - tones;
   const double quantisation = kChannels / 12.0;
   if (w.noise < quantisation) w.noise = quantisation;
+  w.inv_noise = 1.0 / w.noise;
   w.valid = true;
   return w;
 }
@@ -67,7 +71,7 @@ inline WindowNoise EstimateWindowNoise(const demod::WindowResult& r) {
 inline int16_t SnrCentiDb(const WindowNoise& w, size_t k) {
   const double signal = w.tone[k];
   if (!w.valid || !(signal > 0)) return kSnrFloorCb;
-  const double cb = 1000.0 * fixed::DeterministicLog10(signal / w.noise);
+  const double cb = 1000.0 * fixed::DeterministicLog10(signal * w.inv_noise);
   if (cb >= kSnrCeilingCb) return kSnrCeilingCb;
   if (cb <= kSnrFloorCb) return kSnrFloorCb;
   return static_cast<int16_t>(cb >= 0 ? cb + 0.5 : cb - 0.5);

@@ -41,6 +41,7 @@ inline Measurement MakeMeasurement(const demod::WindowResult& r, const ReceiverC
   if (r.clipped_samples > 0) window_flags |= kFlagClipped;
   if (r.missing_samples > 0) window_flags |= kFlagOverrun;
   const impact::WindowNoise noise = impact::EstimateWindowNoise(r);
+  const double amplitude_factor = demod::AmplitudeQ8Factor(r.weight_sum_q15, r.reference_scale);
   for (size_t k = 0; k < r.num_emitters; ++k) {
     const demod::EmitterIq& e = r.emitter[k];
     EmitterMeasurement& out = m.emitter[k];
@@ -55,7 +56,7 @@ inline Measurement MakeMeasurement(const demod::WindowResult& r, const ReceiverC
       total.i += z.i;
       total.q += z.q;
     }
-    out.amplitude_q8 = demod::AmplitudeQ8(total, r.weight_sum_q15, r.reference_scale);
+    out.amplitude_q8 = demod::AmplitudeQ8(total, amplitude_factor);
     out.snr_cb = impact::SnrCentiDb(noise, k);
     uint16_t flags = window_flags;
     if (!p.valid) flags |= kFlagInvalid;

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "vlp/demod/channel_stats.h"
 #include "vlp/demod/window_result.h"
 #include "vlp/ring/adc_frame.h"
 
@@ -20,6 +21,11 @@ uint32_t Avx2AccumulateChannelStats(const AdcFrame* frames, size_t n, int16_t cl
 struct Avx2ChannelStats {
   static uint32_t Accumulate(const AdcFrame* frames, size_t n, int16_t clip_low, int16_t clip_high,
                              demod::ChannelStats stats[kChannels]) {
+    return Avx2AccumulateChannelStats(frames, n, clip_low, clip_high, stats);
+  }
+  static uint32_t SplitAndAccumulate(const AdcFrame* frames, size_t n, int16_t* channel0, size_t stride,
+                                     int16_t clip_low, int16_t clip_high, demod::ChannelStats stats[kChannels]) {
+    demod::SplitChannels(frames, n, channel0, stride);
     return Avx2AccumulateChannelStats(frames, n, clip_low, clip_high, stats);
   }
 };

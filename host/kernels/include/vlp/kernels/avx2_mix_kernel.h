@@ -11,7 +11,8 @@
 
 namespace vlp::kernels {
 
-struct Avx2MixKernel {
+struct Avx2MixKernel : demod::SplitTableMixKernel<Avx2MixKernel> {
+  using SplitTableMixKernel::Mix;
   // Same contract as demod::PortableMixKernel::Mix: any int16 alignment,
   // |x r| < 2^30 (the references never reach -32768), any n.
   static demod::DotPair Mix(const int16_t* x, const int16_t* ref_cos, const int16_t* ref_sin, size_t n);
