@@ -16,14 +16,41 @@
 
 #include "vlp/demod/mix_kernel.h"
 
-extern "C" void vlp_smlald_mix_paired(const int16_t* x, const int16_t* paired_reference, uint32_t quads,
-                                      int64_t sums[2]);
+extern "C" {
+void vlp_smlald_mix_paired(const int16_t* x, const int16_t* paired_reference, uint32_t quads, int64_t sums[2]);
+// For k < emitters: partial(k) += the same sums with the table at
+// paired_reference + k * reference_bytes, partial(k) at partial + k * partial_bytes.
+void vlp_smlald_mix_emitters(const int16_t* x, const int16_t* paired_reference, uint32_t quads, uint32_t emitters,
+                             uint32_t reference_bytes, vlp::demod::DotPair* partial, uint32_t partial_bytes);
+}
 
 namespace vlp::firmware {
 
 struct SmlaldMixKernel {
   template <uint32_t kFrames>
   using Reference = demod::PairedReferenceTable<kFrames>;
+
+  // Every emitter over one channel row: the loop over emitters is in the
+  // assembly too (about 30 instructions per emitter and segment around the
+  // 1.63 per sample).
+  template <uint32_t kFrames>
+  static void MixEmitters(const int16_t* x, const Reference<kFrames>* refs, size_t emitters, uint32_t position,
+                          size_t n, demod::DotPair* partial, size_t stride) {
+    if (emitters == 0) return;
+    if ((position & 1u) != 0 && n > 0) {
+      AddEach(x, refs, emitters, position, 1, partial, stride);
+      ++x;
+      ++position;
+      --n;
+    }
+    const uint32_t quads = static_cast<uint32_t>(n / 4);
+    if (quads > 0) {
+      vlp_smlald_mix_emitters(x, &refs[0].v[Reference<kFrames>::CosIndex(position)], quads,
+                              static_cast<uint32_t>(emitters), sizeof(Reference<kFrames>), partial,
+                              stride * sizeof(demod::DotPair));
+    }
+    if (n % 4 != 0) AddEach(x + 4 * quads, refs, emitters, position + 4 * quads, n % 4, partial, stride);
+  }
 
   template <uint32_t kFrames>
   static demod::DotPair Mix(const int16_t* x, const Reference<kFrames>& ref, uint32_t position, size_t n) {
@@ -45,6 +72,17 @@ struct SmlaldMixKernel {
     d.with_cos += tail.with_cos;
     d.with_sin += tail.with_sin;
     return d;
+  }
+
+ private:
+  template <uint32_t kFrames>
+  static void AddEach(const int16_t* x, const Reference<kFrames>* refs, size_t emitters, uint32_t position,
+                      size_t n, demod::DotPair* partial, size_t stride) {
+    for (size_t k = 0; k < emitters; ++k) {
+      const demod::DotPair d = demod::MixWithTable(x, refs[k], position, n);
+      partial[k * stride].with_cos += d.with_cos;
+      partial[k * stride].with_sin += d.with_sin;
+    }
   }
 };
 

@@ -79,12 +79,9 @@ class BasicIqDemodulatorBank
         for (uint32_t u = 0; u < len; ++u) row[u] = static_cast<int16_t>((row[u] * weights[u] + (1 << 14)) >> 15);
       }
     }
-    for (size_t k = 0; k < num_emitters_; ++k) {
-      for (size_t c = 0; c < kChannels; ++c) {
-        const DotPair d = MixKernel::Mix(&samples_[c][chunk_position], ref_[k], chunk_position, len);
-        partial_[k][c].with_cos += d.with_cos;
-        partial_[k][c].with_sin += d.with_sin;
-      }
+    for (size_t c = 0; c < kChannels; ++c) {
+      MixKernel::MixEmitters(&samples_[c][chunk_position], ref_, num_emitters_, chunk_position, len,
+                             &partial_[0][c], kChannels);
     }
     return clipped;
   }

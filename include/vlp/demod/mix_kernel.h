@@ -62,9 +62,13 @@ DotPair MixWithTable(const int16_t* x, const Table& ref, uint32_t position, size
 }
 
 // The kernel interface the IQ bank is templated on (BasicIqDemodulatorBank):
-// a type with a table layout Reference<kFrames> and a static
-// Mix(x, reference, position, n) returning the DotPair. A board or the host
-// may bring a faster one; tests compare every kernel with this one.
+// a type with a table layout Reference<kFrames> and the statics
+//   DotPair Mix(x, reference, position, n);
+//   void MixEmitters(x, references, emitters, position, n, partial, stride):
+//       partial[k * stride] += Mix(x, references[k], position, n) for each k
+//       (one call per channel and segment: an MCU keeps the loop in registers).
+// A board or the host may bring a faster one; tests compare every kernel
+// with this one.
 //
 // A kernel over two arrays, Mix(x, ref_cos, ref_sin, n) with pointers at any
 // int16 alignment, gets that interface on SplitReferenceTable from this base.
@@ -76,6 +80,16 @@ struct SplitTableMixKernel {
   template <uint32_t kFrames>
   static DotPair Mix(const int16_t* x, const Reference<kFrames>& ref, uint32_t position, size_t n) {
     return Kernel::Mix(x, ref.cos + position, ref.sin + position, n);
+  }
+
+  template <uint32_t kFrames>
+  static void MixEmitters(const int16_t* x, const Reference<kFrames>* refs, size_t emitters, uint32_t position,
+                          size_t n, DotPair* partial, size_t stride) {
+    for (size_t k = 0; k < emitters; ++k) {
+      const DotPair d = Kernel::Mix(x, refs[k].cos + position, refs[k].sin + position, n);
+      partial[k * stride].with_cos += d.with_cos;
+      partial[k * stride].with_sin += d.with_sin;
+    }
   }
 };
 
