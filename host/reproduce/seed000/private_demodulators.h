@@ -1,6 +1,10 @@
-// Private double-precision demodulators for the seed000 reproduction (the
-// paper's methods on simulated windows). Kept here, not in a shared module:
-// host/dsp and host/reference were not available when this was written.
+// Double-precision demodulators for the seed000 reproduction: the paper's
+// methods as the paper configures them, on simulated double signals. They
+// differ from host/dsp's banks on purpose: a fixed band-pass bandwidth per
+// experiment (host/dsp derives it from the window and the emitter spacing),
+// the IQ path's Butterworth low-pass, and a filter state that starts at rest
+// as the paper's simulations do. The band-pass coefficients are the same RBJ
+// design as dsp::DesignBandPass.
 #pragma once
 
 #include <cmath>
