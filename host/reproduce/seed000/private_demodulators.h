@@ -2,9 +2,9 @@
 // methods as the paper configures them, on simulated double signals. They
 // differ from host/dsp's banks on purpose: a fixed band-pass bandwidth per
 // experiment (host/dsp derives it from the window and the emitter spacing),
-// the IQ path's Butterworth low-pass, and a filter state that starts at rest
-// as the paper's simulations do. The band-pass coefficients are the same RBJ
-// design as dsp::DesignBandPass.
+// the IQ path's Butterworth low-pass, and filter states that start at rest
+// (zero) in every trial. The band-pass coefficients are the same RBJ design
+// as dsp::DesignBandPass.
 #pragma once
 
 #include <cmath>
