@@ -14,6 +14,7 @@ set(VLP_HOST_MODULES
   calib       # weak calibration with Ceres
   locate      # positioning from impact points
   decode      # measurement frames (UART/CAN) -> replay CSV
+  live        # `vlp live` (frames from SocketCAN/serial -> fixes) and `vlp board` (GPIO)
   reproduce   # paper table reproductions
   cli         # the `vlp` command
 )

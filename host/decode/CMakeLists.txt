@@ -1,6 +1,6 @@
 # `vlp decode`: firmware frames (UART byte stream or candump log) -> the
 # replay CSV. vlp_decode is the library, vlp_decode_command the subcommand.
-add_library(vlp_decode STATIC replay_csv.cpp stream_decode.cpp candump.cpp)
+add_library(vlp_decode STATIC frame_tracker.cpp replay_csv.cpp stream_decode.cpp candump.cpp)
 target_include_directories(vlp_decode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vlp_decode PUBLIC vlp_core vlp_common)
 

@@ -17,9 +17,9 @@ std::string FormatReplayRow(const ReplayRow& r) {
   return line;
 }
 
-std::string FormatWindowRows(const protocol::StreamConfig& config,
-                             const protocol::WindowReport& report, const std::string& source) {
-  std::string out;
+std::vector<ReplayRow> WindowRows(const protocol::StreamConfig& config,
+                                  const protocol::WindowReport& report, const std::string& source) {
+  std::vector<ReplayRow> rows;
   for (size_t k = 0; k < report.num_emitters; ++k) {
     const protocol::EmitterReport& e = report.emitter[k];
     const protocol::EmitterChannel* channel = nullptr;
@@ -39,6 +39,15 @@ std::string FormatWindowRows(const protocol::StreamConfig& config,
     row.amplitude_q8 = e.amplitude_q8;
     row.snr_cb = e.snr_cb;
     row.flags = e.flags;
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::string FormatWindowRows(const protocol::StreamConfig& config,
+                             const protocol::WindowReport& report, const std::string& source) {
+  std::string out;
+  for (const ReplayRow& row : WindowRows(config, report, source)) {
     out += FormatReplayRow(row);
     out += '\n';
   }

@@ -12,7 +12,7 @@ namespace vlp::decode {
 
 ReplayCsvWriter::ReplayCsvWriter(std::string source, std::ostream& out, std::ostream& warn,
                                  DecodeOptions options)
-    : source_(std::move(source)), out_(out), warn_(warn), options_(options) {}
+    : tracker_("vlp decode", std::move(source), warn), out_(out), options_(options) {}
 
 void ReplayCsvWriter::Header() {
   out_ << kReplayCsvHeader;
@@ -21,41 +21,12 @@ void ReplayCsvWriter::Header() {
   out_ << '\n';
 }
 
-void ReplayCsvWriter::CheckSequence(uint16_t sequence) {
-  if (have_sequence_) {
-    const uint16_t gap = static_cast<uint16_t>(sequence - last_sequence_ - 1);
-    stats_.missing_frames += gap;
-  }
-  have_sequence_ = true;
-  last_sequence_ = sequence;
-}
-
 void ReplayCsvWriter::Take(const protocol::DecodedFrame& d, const std::string& where) {
-  if (d.status != protocol::DecodeStatus::kOk) {
-    ++stats_.rejected;
-    ++stats_.by_status[static_cast<size_t>(d.status)];
-    warn_ << "vlp decode: " << source_ << ": " << where << ": frame rejected: "
-          << protocol::DecodeStatusText(d.status) << '\n';
-    return;
-  }
-  if (d.type == protocol::MessageType::kStreamConfig) {
-    ++stats_.configs;
-    CheckSequence(d.config.sequence);
-    config_ = d.config;
-    have_config_ = true;
-    return;
-  }
-  CheckSequence(d.window.sequence);
-  if (!have_config_) {
-    ++stats_.before_config;
-    warn_ << "vlp decode: " << source_ << ": " << where
-          << ": window report before any stream config, skipped\n";
-    return;
-  }
-  ++stats_.windows;
-  std::string rows = FormatWindowRows(config_, d.window, source_ + ": " + where);
+  if (!tracker_.Take(d, where)) return;
+  const protocol::StreamConfig& config = tracker_.config();
+  std::string rows = FormatWindowRows(config, d.window, tracker_.source() + ": " + where);
   if (options_.counters) {
-    const std::string extra = "," + std::to_string(uint64_t{d.window.window_index} * config_.window_samples) +
+    const std::string extra = "," + std::to_string(uint64_t{d.window.window_index} * config.window_samples) +
                               "," + std::to_string(d.window.clipped_samples) + "," +
                               std::to_string(d.window.overruns_total) + "," +
                               std::to_string(d.window.missing_samples) + "," +

@@ -30,14 +30,18 @@ function(vlp_firmware_cases kind runner tools)
   set(lab_cfg "taper=0 fs=100000 window=4096 emitter=11:6000 emitter=12:8000 emitter=13:10000 psd_x_mm=9.0 psd_y_mm=9.0 adc_bits=12")
   # An odd window: chunk positions go odd, the MCU kernel's unaligned path.
   set(odd_cfg "fs=1000000 window=999 emitter=1:50000 emitter=2:70000 emitter=3:90000 psd_mm=9.0")
-  set(names iq_three goertzel_three iq_eight goertzel_eight iq_lab iq_odd_window overrun_iq overrun_goertzel)
-  set(captures three three eight eight lab three three three)
+  # A 9-bit ADC's rails (-256, 255) inside the capture's range (-410..485): both clip.
+  set(clip_cfg "fs=1000000 window=1000 emitter=1:50000 emitter=2:70000 emitter=3:90000 psd_mm=9.0 adc_bits=9")
+  set(names iq_three goertzel_three iq_eight goertzel_eight iq_lab iq_odd_window iq_clipped goertzel_clipped
+      overrun_iq overrun_goertzel)
+  set(captures three three eight eight lab three three three three three)
   set(r "dma_rate_percent=${exact_rate}")
   set(configs "method=iq ${r} ${three_cfg}" "method=goertzel ${r} ${three_cfg}" "method=iq ${r} ${eight_cfg}"
       "method=goertzel ${r} ${eight_cfg}" "method=iq ${r} ${lab_cfg}" "method=iq ${r} ${odd_cfg}"
+      "method=iq ${r} ${clip_cfg}" "method=goertzel ${r} ${clip_cfg}"
       "method=iq dma_rate_percent=${overrun_rate} ${three_cfg}"
       "method=goertzel dma_rate_percent=${overrun_rate} ${three_cfg}")
-  set(expects same same same same same same overrun overrun)
+  set(expects same same same same same same same same overrun overrun)
   if(kind STREQUAL "host")
     list(APPEND names dropped_frames_and_can_classic dropped_frames_and_can_fd)
     list(APPEND captures three eight)
@@ -53,6 +57,9 @@ function(vlp_firmware_cases kind runner tools)
     list(GET configs ${i} cfg)
     list(GET expects ${i} expect)
     set(extra "")
+    if(name MATCHES "clipped")
+      set(extra --clip-bits 9)
+    endif()
     if(expect STREQUAL "dropped")
       set(extra --candump --dbc ${PROJECT_SOURCE_DIR}/firmware/can/vlp.dbc)
     endif()

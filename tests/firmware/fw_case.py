@@ -62,6 +62,28 @@ def reference(args, capture, config_words):
     return read_csv(out)
 
 
+def check_clipped(capture, bits, n, fw):
+    """The firmware's clipped count of each window against a direct count."""
+    import array
+    import struct
+    with open(capture, "rb") as f:
+        data = f.read()
+    at = data.index(b"data") + 8
+    samples = array.array("h", data[at:at + struct.unpack_from("<I", data, at - 4)[0]])
+    low, high = -(1 << (bits - 1)), (1 << (bits - 1)) - 1
+    by_window = {int(r["window"]): int(r["clipped_samples"]) for r in fw}
+    total = 0
+    for w, got in sorted(by_window.items()):
+        chunk = samples[4 * w * n:4 * (w + 1) * n]
+        want = sum(1 for v in chunk if v <= low or v >= high)
+        if got != want:
+            sys.exit("FAIL: window %d: firmware counted %d clipped channel-samples, the capture has %d" % (w, got, want))
+        total += want
+    if total == 0:
+        sys.exit("FAIL: no clipped samples: the case does not test the count")
+    print("PASS: clipped_samples of %d windows equal a direct count (%d in all)" % (len(by_window), total))
+
+
 def to_toml(words):
     kv = dict(w.split("=", 1) for w in words if not w.startswith("emitter="))
     lines = ["sample_rate_hz = %s" % kv.get("fs", "1000000"),
@@ -90,6 +112,8 @@ def main():
     p.add_argument("--qemu")
     p.add_argument("--vlp")
     p.add_argument("--expect", choices=["same", "overrun", "dropped"], required=True)
+    p.add_argument("--clip-bits", type=int, help="check every window's clipped_samples against a count of the "
+                   "capture's channel-samples at or beyond the rails of this ADC width (and that some are)")
     p.add_argument("--candump", action="store_true")
     p.add_argument("--dbc", help="firmware/can/vlp.dbc: decode the candump log with it too")
     args = p.parse_args()
@@ -139,6 +163,9 @@ def main():
             sys.exit("FAIL: %d rows differ; first %s:\n ref %s\n fw  %s" % (len(bad), k, ref_by_key[k], fw_by_key.get(k)))
         if int(last["overruns_total"]) != 0 or int(last["dropped_frames"]) != 0:
             sys.exit("FAIL: unexpected overruns/drops: %s" % last)
+        if args.clip_bits:
+            window = int(dict(w.split("=", 1) for w in config_words if "=" in w).get("window", "10000"))
+            check_clipped(capture, args.clip_bits, window, fw)
         print("PASS: %d rows (%d windows) equal field for field" % (len(fw), len({k[0] for k in fw_by_key})))
         return
     # Overrun / dropped: rows untouched by the fault still equal the reference.

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "vlp/protocol/messages.h"
 
@@ -34,6 +35,10 @@ std::string FormatReplayRow(const ReplayRow& row);
 
 // Rows of one window report under a stream config. Throws vlp::Error(source,
 // ...) if the report names an emitter the config does not know.
+std::vector<ReplayRow> WindowRows(const protocol::StreamConfig& config,
+                                  const protocol::WindowReport& report, const std::string& source);
+
+// WindowRows, formatted: one line each, newline-terminated.
 std::string FormatWindowRows(const protocol::StreamConfig& config,
                              const protocol::WindowReport& report, const std::string& source);
 

@@ -1,0 +1,24 @@
+// A recorded UART byte stream (what `vlp decode` reads) as a FrameSource, to
+// replay and test the live pipeline offline. Never times out.
+#pragma once
+
+#include <fstream>
+#include <string>
+
+#include "vlp/live/frame_source.h"
+
+namespace vlp::live {
+
+class UartFileSource : public FrameSource {
+ public:
+  explicit UartFileSource(const std::string& path);  // throws vlp::Error(path, "cannot open")
+  const std::string& name() const override { return path_; }
+  SourceEvent Next(std::chrono::milliseconds timeout, SourceData& data) override;
+
+ private:
+  std::string path_;
+  std::ifstream in_;
+  char buffer_[4096];
+};
+
+}  // namespace vlp::live
