@@ -87,11 +87,19 @@ void RunLoop(Receiver<Bank>& receiver, AppRing& ring) {
   }
 }
 
-// Static storage for whichever bank the configuration picks.
+using IqReceiver = Receiver<demod::BasicIqDemodulatorBank<BoardMixKernel, BoardChannelStats>>;
+using GoertzelReceiver = Receiver<demod::BasicGoertzelBank<BoardResonatorKernel, BoardChannelStats>>;
+
+// One static buffer for whichever receiver the configuration picks (only
+// one ever runs; the IQ bank's tables are most of the RAM).
+constexpr size_t kReceiverBytes =
+    sizeof(IqReceiver) > sizeof(GoertzelReceiver) ? sizeof(IqReceiver) : sizeof(GoertzelReceiver);
+alignas(IqReceiver) alignas(GoertzelReceiver) unsigned char receiver_storage[kReceiverBytes];
+
 template <class T>
 T& Construct(const ReceiverConfig& config) {
-  alignas(T) static unsigned char storage[sizeof(T)];
-  return *new (storage) T(config);
+  static_assert(sizeof(T) <= sizeof(receiver_storage), "receiver_storage holds every receiver");
+  return *new (receiver_storage) T(config);
 }
 
 }  // namespace
@@ -117,9 +125,9 @@ int RunReceiverApp(AppRing& ring) {
     return 2;
   }
   if (app_config.method == protocol::Method::kIq)
-    RunLoop(Construct<Receiver<demod::BasicIqDemodulatorBank<BoardMixKernel, BoardChannelStats>>>(rc), ring);
+    RunLoop(Construct<IqReceiver>(rc), ring);
   else
-    RunLoop(Construct<Receiver<demod::BasicGoertzelBank<BoardResonatorKernel, BoardChannelStats>>>(rc), ring);
+    RunLoop(Construct<GoertzelReceiver>(rc), ring);
   LogSummary();
   return 0;
 }
