@@ -11,3 +11,11 @@ endif()
 add_library(vlp_firmware_app STATIC receiver_app.cpp firmware_main.cpp)
 target_include_directories(vlp_firmware_app PRIVATE ${VLP_BOARD_INCLUDE})
 target_link_libraries(vlp_firmware_app PUBLIC vlp_firmware_config)
+
+# On the MCU boards, the same app with the portable kernels of the core
+# (firmware/boards/host/board_mix_kernel.h): tools/bench-firmware's peer.
+if(VLP_BOARD_INCLUDE MATCHES "cortex_m$")
+  add_library(vlp_firmware_app_portable STATIC receiver_app.cpp firmware_main.cpp)
+  target_include_directories(vlp_firmware_app_portable PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../boards/host)
+  target_link_libraries(vlp_firmware_app_portable PUBLIC vlp_firmware_config)
+endif()

@@ -15,6 +15,13 @@ set_property(TARGET vlp_firmware APPEND PROPERTY LINK_DEPENDS
 add_custom_command(TARGET vlp_firmware POST_BUILD
   COMMAND ${CMAKE_SIZE} $<TARGET_FILE:vlp_firmware>)
 
+# The same firmware with the core's portable kernels: the benchmark's peer.
+add_executable(vlp_firmware_portable board_mps2.cpp vectors.cpp ${_cortex_m}/startup.cpp)
+set_target_properties(vlp_firmware_portable PROPERTIES SUFFIX .elf)
+target_include_directories(vlp_firmware_portable PRIVATE ${_cortex_m})
+target_link_libraries(vlp_firmware_portable PRIVATE vlp_firmware_app_portable)
+target_link_options(vlp_firmware_portable PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld -L${_cortex_m})
+
 # The instruction counter's check (tools/bench-firmware).
 add_executable(vlp_counter_calibration counter_calibration.cpp board_mps2.cpp vectors.cpp ${_cortex_m}/startup.cpp)
 set_target_properties(vlp_counter_calibration PROPERTIES SUFFIX .elf)

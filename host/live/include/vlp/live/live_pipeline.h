@@ -1,0 +1,85 @@
+// The live pipeline: frames as they arrive (CAN frames or UART bytes) ->
+// the protocol decoder (include/vlp/protocol, decode::FrameTracker) -> per
+// window the emitters' impact points -> locate::LocateWindows -> one
+// `vlp locate` CSV line per window, flushed at once. Warnings (rejected
+// frames, sequence gaps, overruns, dropped frames) go to `warn` as they
+// happen; counts are in stats() and WriteSummary().
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <ostream>
+#include <set>
+#include <string>
+
+#include "vlp/calib/calibration_file.h"
+#include "vlp/decode/frame_tracker.h"
+#include "vlp/locate/locate.h"
+#include "vlp/protocol/can_mapping.h"
+#include "vlp/protocol/uart_link.h"
+
+namespace vlp::live {
+
+struct LiveOptions {
+  locate::LocateOptions locate;
+  uint32_t can_base = protocol::kDefaultCanBase;
+  // Drop UART bytes up to the first 0x00: a serial port joined mid-stream
+  // starts inside a packet, which is not a broken frame.
+  bool skip_to_first_delimiter = false;
+  // Write at most this many windows (0: no limit); later ones are ignored.
+  size_t max_windows = 0;
+};
+
+struct LiveStats {
+  decode::DecodeStats frames;      // configs, windows, rejected (by reason), sequence gaps
+  size_t malformed_input = 0;      // input that was not a frame (bad candump lines); also in frames.rejected
+  size_t fixes = 0;                // windows located (status ok)
+  size_t no_fix = 0;               // windows written without a fix
+  size_t bad_windows = 0;          // windows naming an emitter the stream config does not list
+  size_t overrun_windows = 0;      // windows with samples lost to ring overruns
+  size_t clipped_windows = 0;      // windows with samples at a rail
+  size_t flagged_rows = 0;         // emitter rows with flags != 0 (not used for the fix)
+  uint32_t dropped_frames = 0;     // frames the firmware could not send (its counter, latest)
+  size_t skipped_bytes = 0;        // bytes before the first delimiter (skip_to_first_delimiter)
+};
+
+class LivePipeline {
+ public:
+  LivePipeline(std::string source, const calib::Calibration& calibration, const LiveOptions& options,
+               std::ostream& out, std::ostream& warn);
+
+  void Header();
+  void TakeCanFrame(const protocol::CanFrame& frame, const std::string& where);
+  void TakeBytes(const uint8_t* data, size_t n);
+  void TakeMalformed(const std::string& where);
+  // End of input: a window or UART packet still incomplete is a truncated frame.
+  void Finish();
+
+  size_t windows_written() const { return stats_.fixes + stats_.no_fix; }
+  bool done() const { return options_.max_windows > 0 && windows_written() >= options_.max_windows; }
+  LiveStats stats() const;
+  // One line: "vlp live: SOURCE: N windows (...), ...".
+  void WriteSummary(std::ostream& out) const;
+
+ private:
+  void TakeDecoded(const protocol::DecodedFrame& frame, const std::string& where);
+  void WriteFix(const protocol::StreamConfig& config, const protocol::WindowReport& window,
+                const std::string& where);
+  void CheckCounters(const protocol::WindowReport& window, const std::string& where);
+
+  std::string source_;
+  const calib::Calibration& calibration_;
+  LiveOptions options_;
+  std::ostream& out_;
+  std::ostream& warn_;
+  decode::FrameTracker tracker_;
+  protocol::CanAssembler can_;
+  protocol::UartDeframer uart_;
+  size_t byte_offset_ = 0;
+  bool seen_delimiter_ = false;
+  LiveStats stats_;
+  bool have_counters_ = false;
+  std::set<std::string> notes_;
+};
+
+}  // namespace vlp::live

@@ -1,0 +1,136 @@
+#include "vlp/live/live_pipeline.h"
+
+#include <vector>
+
+#include "vlp/common/error.h"
+#include "vlp/decode/replay_csv.h"
+#include "vlp/live/fix_csv.h"
+#include "vlp/live/impact_rows.h"
+#include "vlp/locate/locate_file.h"
+
+namespace vlp::live {
+
+LivePipeline::LivePipeline(std::string source, const calib::Calibration& calibration,
+                           const LiveOptions& options, std::ostream& out, std::ostream& warn)
+    : source_(std::move(source)),
+      calibration_(calibration),
+      options_(options),
+      out_(out),
+      warn_(warn),
+      tracker_("vlp live", source_, warn),
+      can_(options.can_base) {}
+
+void LivePipeline::Header() { out_ << FixCsvHeader() << std::flush; }
+
+void LivePipeline::TakeCanFrame(const protocol::CanFrame& frame, const std::string& where) {
+  can_.Feed(frame, [&](const protocol::DecodedFrame& d) { TakeDecoded(d, where); });
+}
+
+void LivePipeline::TakeBytes(const uint8_t* data, size_t n) {
+  for (size_t i = 0; i < n; ++i, ++byte_offset_) {
+    if (options_.skip_to_first_delimiter && !seen_delimiter_) {
+      if (data[i] == 0) seen_delimiter_ = true;
+      else ++stats_.skipped_bytes;
+      continue;
+    }
+    uart_.Feed(&data[i], 1, [&](const protocol::DecodedFrame& d) {
+      TakeDecoded(d, "frame ending at byte " + std::to_string(byte_offset_));
+    });
+  }
+}
+
+void LivePipeline::TakeMalformed(const std::string& where) {
+  ++stats_.malformed_input;
+  warn_ << "vlp live: " << source_ << ": " << where << ": not a CAN frame\n";
+}
+
+void LivePipeline::Finish() {
+  can_.Finish([&](const protocol::DecodedFrame& d) { TakeDecoded(d, "end of input"); });
+  if (uart_.pending() > 0) {
+    protocol::DecodedFrame d;
+    d.status = protocol::DecodeStatus::kTruncated;
+    TakeDecoded(d, std::to_string(uart_.pending()) + " bytes after the last delimiter");
+  }
+}
+
+LiveStats LivePipeline::stats() const {
+  LiveStats s = stats_;
+  s.frames = tracker_.stats();
+  s.frames.rejected += s.malformed_input;  // as `vlp decode` counts them
+  return s;
+}
+
+void LivePipeline::TakeDecoded(const protocol::DecodedFrame& d, const std::string& where) {
+  const size_t missing_before = tracker_.stats().missing_frames;
+  const bool usable = tracker_.Take(d, where);
+  const size_t gap = tracker_.stats().missing_frames - missing_before;
+  if (gap > 0) warn_ << "vlp live: " << source_ << ": " << where << ": sequence gap, " << gap << " frames missing\n";
+  if (usable && !done()) WriteFix(tracker_.config(), d.window, where);
+}
+
+void LivePipeline::CheckCounters(const protocol::WindowReport& w, const std::string& where) {
+  const std::string at = "vlp live: " + source_ + ": " + where + ": window " + std::to_string(w.window_index) + ": ";
+  if (w.missing_samples > 0) {
+    ++stats_.overrun_windows;
+    warn_ << at << w.missing_samples << " samples lost to overrun (" << w.overruns_total
+          << " ring blocks lost since start)\n";
+  }
+  if (w.clipped_samples > 0) ++stats_.clipped_windows;
+  if (have_counters_ && w.dropped_frames > stats_.dropped_frames)
+    warn_ << at << "the firmware dropped " << w.dropped_frames - stats_.dropped_frames
+          << " frames (link full)\n";
+  stats_.dropped_frames = w.dropped_frames;
+  have_counters_ = true;
+  for (size_t k = 0; k < w.num_emitters; ++k)
+    if (w.emitter[k].flags != 0) ++stats_.flagged_rows;
+}
+
+void LivePipeline::WriteFix(const protocol::StreamConfig& config, const protocol::WindowReport& w,
+                            const std::string& where) {
+  std::vector<decode::ReplayRow> rows;
+  try {
+    rows = decode::WindowRows(config, w, source_ + ": " + where);
+  } catch (const Error& e) {
+    // The firmware does not do this; a link that does is warned about, not fatal.
+    ++stats_.bad_windows;
+    warn_ << "vlp live: " << e.what() << ", window skipped\n";
+    return;
+  }
+  CheckCounters(w, where);
+  const uint64_t first_sample = uint64_t{w.window_index} * config.window_samples;
+  const locate::ImpactWindow window =
+      ToImpactWindow(w.window_index, static_cast<double>(first_sample) / config.sample_rate_hz, rows);
+  std::vector<std::string> notes;
+  const std::vector<locate::WindowFix> fixes =
+      locate::LocateWindows(calibration_, {window}, options_.locate, &notes);
+  for (const std::string& n : notes)
+    if (notes_.insert(n).second) warn_ << "vlp live: note: " << n << '\n';
+  const locate::WindowFix& fix = fixes.front();
+  if (fix.fix.ok) ++stats_.fixes;
+  else ++stats_.no_fix;
+  out_ << FixCsvLine(fix) << std::flush;
+}
+
+void LivePipeline::WriteSummary(std::ostream& out) const {
+  const LiveStats s = stats();
+  out << "vlp live: " << source_ << ": " << windows_written() << " windows (" << s.fixes << " located, "
+      << s.no_fix << " without a fix), " << s.frames.configs << " stream configs; " << s.frames.rejected
+      << " frames rejected";
+  std::string reasons;
+  for (size_t i = 1; i < s.frames.by_status.size(); ++i) {
+    if (s.frames.by_status[i] == 0) continue;
+    reasons += (reasons.empty() ? "" : ", ") + std::to_string(s.frames.by_status[i]) + " " +
+               protocol::DecodeStatusText(static_cast<protocol::DecodeStatus>(i));
+  }
+  if (s.malformed_input > 0)
+    reasons += (reasons.empty() ? "" : ", ") + std::to_string(s.malformed_input) + " not a frame";
+  if (!reasons.empty()) out << " (" << reasons << ")";
+  out << ", " << s.frames.missing_frames << " frames missing (sequence gaps), " << s.frames.before_config
+      << " window reports before a stream config, " << s.bad_windows << " windows with unknown emitters, "
+      << s.overrun_windows << " windows with overrun, " << s.clipped_windows << " windows with clipping, "
+      << s.flagged_rows << " flagged emitter rows, " << s.dropped_frames << " frames dropped by the firmware";
+  if (s.skipped_bytes > 0) out << ", " << s.skipped_bytes << " bytes before the first delimiter";
+  out << '\n';
+}
+
+}  // namespace vlp::live
