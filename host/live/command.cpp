@@ -66,7 +66,7 @@ void RunLiveCommand(const LiveArgs& a) {
   vlp::live::LiveOptions options;
   options.locate = LocateOptionsFrom(a, calibration);
   options.can_base = a.can_base;
-  options.skip_to_first_delimiter = source->joins_mid_stream();
+  options.joined_mid_stream = source->joins_mid_stream();
   options.max_windows = a.max_windows;
   vlp::live::LivePipeline pipeline(source->name(), calibration, options, out, std::cerr);
   pipeline.Header();
@@ -79,7 +79,13 @@ void RunLiveCommand(const LiveArgs& a) {
   if (!out) throw vlp::Error(a.out.empty() ? "stdout" : a.out, "write failed");
   std::cerr << "vlp live: stopped: " << vlp::live::StopReasonText(reason) << '\n';
   pipeline.WriteSummary(std::cerr);
-  if (pipeline.windows_written() == 0) throw vlp::Error(source->name(), "no window reports received");
+  if (pipeline.windows_written() == 0) {
+    const size_t waiting = pipeline.stats().frames.before_config;
+    throw vlp::Error(source->name(), waiting > 0 ? "no window located: " + std::to_string(waiting) +
+                                                       " window reports came before any stream config "
+                                                       "(the firmware repeats it every config_every windows)"
+                                                 : std::string("no window reports received"));
+  }
 }
 
 const vlp::CommandRegistrar kRegistrar("live", [](CLI::App& app) {

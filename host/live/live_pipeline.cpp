@@ -28,12 +28,13 @@ void LivePipeline::TakeCanFrame(const protocol::CanFrame& frame, const std::stri
 
 void LivePipeline::TakeBytes(const uint8_t* data, size_t n) {
   for (size_t i = 0; i < n; ++i, ++byte_offset_) {
-    if (options_.skip_to_first_delimiter && !seen_delimiter_) {
-      if (data[i] == 0) seen_delimiter_ = true;
-      else ++stats_.skipped_bytes;
-      continue;
-    }
     uart_.Feed(&data[i], 1, [&](const protocol::DecodedFrame& d) {
+      const bool first = first_packet_;
+      first_packet_ = false;
+      if (first && options_.joined_mid_stream && d.status != protocol::DecodeStatus::kOk) {
+        stats_.skipped_bytes = byte_offset_;
+        return;
+      }
       TakeDecoded(d, "frame ending at byte " + std::to_string(byte_offset_));
     });
   }
@@ -129,7 +130,7 @@ void LivePipeline::WriteSummary(std::ostream& out) const {
       << " window reports before a stream config, " << s.bad_windows << " windows with unknown emitters, "
       << s.overrun_windows << " windows with overrun, " << s.clipped_windows << " windows with clipping, "
       << s.flagged_rows << " flagged emitter rows, " << s.dropped_frames << " frames dropped by the firmware";
-  if (s.skipped_bytes > 0) out << ", " << s.skipped_bytes << " bytes before the first delimiter";
+  if (s.skipped_bytes > 0) out << ", " << s.skipped_bytes << " bytes of a cut first packet";
   out << '\n';
 }
 

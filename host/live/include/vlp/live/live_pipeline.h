@@ -23,9 +23,10 @@ namespace vlp::live {
 struct LiveOptions {
   locate::LocateOptions locate;
   uint32_t can_base = protocol::kDefaultCanBase;
-  // Drop UART bytes up to the first 0x00: a serial port joined mid-stream
-  // starts inside a packet, which is not a broken frame.
-  bool skip_to_first_delimiter = false;
+  // A serial port joined mid-stream usually starts inside a packet: if the
+  // first UART packet does not decode it is dropped as cut (skipped_bytes),
+  // not counted as a rejected frame; if it decodes, it is kept.
+  bool joined_mid_stream = false;
   // Write at most this many windows (0: no limit); later ones are ignored.
   size_t max_windows = 0;
 };
@@ -40,7 +41,7 @@ struct LiveStats {
   size_t clipped_windows = 0;      // windows with samples at a rail
   size_t flagged_rows = 0;         // emitter rows with flags != 0 (not used for the fix)
   uint32_t dropped_frames = 0;     // frames the firmware could not send (its counter, latest)
-  size_t skipped_bytes = 0;        // bytes before the first delimiter (skip_to_first_delimiter)
+  size_t skipped_bytes = 0;        // bytes of a cut first packet (joined_mid_stream)
 };
 
 class LivePipeline {
@@ -76,7 +77,7 @@ class LivePipeline {
   protocol::CanAssembler can_;
   protocol::UartDeframer uart_;
   size_t byte_offset_ = 0;
-  bool seen_delimiter_ = false;
+  bool first_packet_ = true;
   LiveStats stats_;
   bool have_counters_ = false;
   std::set<std::string> notes_;

@@ -1,0 +1,78 @@
+// `vlp live` and `vlp board` through the `vlp` executable: the same fixes as
+// `vlp decode` then `vlp locate`, and the one-line errors with exit status 2.
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "live_test_data.h"
+
+namespace vlp::live {
+namespace {
+
+std::string Read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int RunVlp(const std::string& args, std::string* err = nullptr) {
+  const std::string err_path = testing::WriteTemp("cli.err", "");
+  const int status = std::system((std::string(VLP_EXE) + " " + args + " 2> " + err_path).c_str());
+  if (err != nullptr) *err = Read(err_path);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(LiveCli, UartFileGivesDecodeThenLocate) {
+  const calib::Calibration site = testing::Site(2);
+  const std::string calib = ::testing::TempDir() + "/live_cli_calib.toml";
+  calib::WriteCalibration(calib, site);
+  const std::string uart =
+      testing::WriteTemp("cli.bin", testing::UartStream(testing::Config(2), testing::Windows(site, 5)));
+  const std::string dir = ::testing::TempDir() + "/live_cli_";
+  std::string err;
+  ASSERT_EQ(RunVlp("live --uart-file " + uart + " --calib " + calib + " --out " + dir + "live.csv", &err), 0) << err;
+  EXPECT_NE(err.find("5 windows (5 located"), std::string::npos) << err;
+  ASSERT_EQ(RunVlp("decode " + uart + " --out " + dir + "decoded.csv"), 0);
+  ASSERT_EQ(RunVlp("locate " + dir + "decoded.csv --calib " + calib + " --out " + dir + "located.csv"), 0);
+  EXPECT_EQ(Read(dir + "live.csv"), Read(dir + "located.csv"));
+  EXPECT_EQ(Read(dir + "live.csv").substr(0, 14), "window,t_s,x_m");
+  // `vlp accuracy` reads it: against the poses the impact points came from.
+  std::ostringstream truth;
+  truth.precision(17);
+  truth << "window,rx_x_mm,rx_y_mm,rx_z_mm,rx_yaw_deg\n";
+  const auto poses = testing::Truth(5);
+  for (size_t i = 0; i < poses.size(); ++i)
+    truth << i << "," << poses[i].x_mm << "," << poses[i].y_mm << "," << poses[i].z_mm << ","
+          << poses[i].yaw_rad * 57.295779513082320876798 << "\n";
+  const std::string truth_path = testing::WriteTemp("truth.csv", truth.str());
+  const std::string report = dir + "accuracy.txt";
+  ASSERT_EQ(RunVlp("accuracy " + dir + "live.csv --truth " + truth_path + " > " + report, &err), 0) << err;
+  EXPECT_NE(Read(report).find("5 windows at 5 positions (0 calibration positions left out), 0 without a fix"),
+            std::string::npos) << Read(report);
+}
+
+TEST(LiveCli, MissingCanInterfaceIsOneLineAndStatus2) {
+  const std::string calib = ::testing::TempDir() + "/live_cli_calib2.toml";
+  calib::WriteCalibration(calib, testing::Site(2));
+  std::string err;
+  EXPECT_EQ(RunVlp("live --can vlpnocan7 --calib " + calib, &err), 2);
+  EXPECT_EQ(err, "vlp: error: vlpnocan7: no such CAN interface\n");
+  EXPECT_NE(RunVlp("live --calib " + calib, &err), 0);  // no input given
+  EXPECT_NE(err.find("Exactly 1 option from [--can,--serial,--candump-file,--uart-file]"), std::string::npos) << err;
+}
+
+TEST(BoardCli, MissingChipIsOneLineAndStatus2) {
+  std::string err;
+  EXPECT_EQ(RunVlp("board reset --chip vlp-no-such-chip --line 3 --active-low", &err), 2);
+  EXPECT_EQ(err, "vlp: error: vlp-no-such-chip: no such GPIO chip\n");
+  EXPECT_EQ(RunVlp("board sync --chip vlp-no-such-chip --line 3", &err), 2);
+  EXPECT_EQ(err, "vlp: error: vlp-no-such-chip: no such GPIO chip\n");
+}
+
+}  // namespace
+}  // namespace vlp::live
