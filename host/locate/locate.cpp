@@ -82,7 +82,16 @@ Fix Refine(const ReceiverModel& model, const EmitterObservation* obs, int n, dou
   fix.pose.yaw_rad = std::remainder(fix.pose.yaw_rad, 2.0 * kPi);  // (-pi, pi]
   fix.residual_um = 1000.0 * std::sqrt(r.squaredNorm() / (2.0 * n));
   const Eigen::Matrix<double, P, P> jtj = jacobian.transpose() * jacobian;
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, P, P>> eig(jtj);
+  // Observability on the column-scaled Jacobian: millimetres and radians
+  // differ by the lever arm (~1e6 in J^T J for emitters 3 m away), which
+  // must not count as degeneracy; a direction no emitter constrains must.
+  const Eigen::Matrix<double, P, 1> column_norm = jtj.diagonal().cwiseSqrt();
+  if (!(column_norm.minCoeff() > 0)) {
+    return Failure("geometry is degenerate (pose not observable from these emitters)", n);
+  }
+  const Eigen::Matrix<double, P, 1> inv_norm = column_norm.cwiseInverse();
+  const Eigen::Matrix<double, P, P> scaled = inv_norm.asDiagonal() * jtj * inv_norm.asDiagonal();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, P, P>> eig(scaled);
   if (!(eig.eigenvalues()(0) > 1e-12 * eig.eigenvalues()(P - 1))) {
     return Failure("geometry is degenerate (pose not observable from these emitters)", n);
   }

@@ -114,6 +114,46 @@ TEST(Locate, ThreeOrMoreEmittersRecoverFullPose) {
   }
 }
 
+// The observability test must not mistake the mm/rad scale of the Jacobian
+// (the lever arm) for degeneracy: three emitters about 1 m apart at 3 m,
+// impacts quantised to the firmware's 1 nm, give a full pose (poses like
+// these were refused before the Jacobian's columns were scaled).
+TEST(Locate, ThreeEmittersFullPoseIsObservableInAnyUnits) {
+  ReceiverModel m;
+  m.intrinsics = {8.0, 0.05, -0.03, 1e-3, 0.0};
+  m.misalignment = {0.01, -0.005, 0.02};
+  m.impact_sigma_mm = 0.002;
+  for (int i = 0; i < 5; ++i) {
+    const geometry::Pose<double> truth{200.0 - 37.0 * i, -150.0 + 21.0 * i, 100.0, -1.2 + 0.3 * i, 0, 0};
+    std::vector<EmitterObservation> obs = {Observe(m, truth, 0, 0, 2950), Observe(m, truth, 600, 600, 2950),
+                                           Observe(m, truth, -500, 700, 2900)};
+    for (auto& o : obs) {
+      o.x_mm = std::round(o.x_mm * 1e6) / 1e6;
+      o.y_mm = std::round(o.y_mm * 1e6) / 1e6;
+    }
+    const Fix fix = Locate(m, obs, LocateOptions{});
+    ASSERT_TRUE(fix.ok) << i << ": " << fix.error;
+    EXPECT_EQ(fix.free_parameters, 6);
+    // 1 nm on the PSD is ~0.4 um at 3 m; the tilt/translation trade-off of
+    // this spread amplifies it, and the covariance says by how much.
+    // sigma of x for the quantisation noise (1 nm / sqrt 12) instead of m's 2 um
+    const double sx = std::sqrt(fix.covariance(0, 0)) * (0.29e-6 / m.impact_sigma_mm);
+    EXPECT_NEAR(fix.pose.x_mm, truth.x_mm, 5 * sx + 1e-6) << i;
+    EXPECT_NEAR(fix.pose.yaw_rad, truth.yaw_rad, 1e-5) << i;
+  }
+}
+
+// Three emitters on one line leave the rotation about that line free.
+TEST(Locate, CollinearEmittersFullPoseIsDegenerate) {
+  const ReceiverModel m = RealisticModel();
+  const geometry::Pose<double> truth{100.0, 200.0, 300.0, 17.0 * kDeg, 0.0, 0.0};
+  const std::vector<EmitterObservation> obs = {Observe(m, truth, 0, 0, 2950), Observe(m, truth, 500, 0, 2950),
+                                               Observe(m, truth, 1000, 0, 2950)};
+  const Fix fix = Locate(m, obs, LocateOptions{});
+  EXPECT_FALSE(fix.ok);
+  EXPECT_NE(fix.error.find("degenerate"), std::string::npos) << fix.error;
+}
+
 TEST(Locate, LevelModeWithFourEmittersRecoversXYZYaw) {
   const ReceiverModel m = RealisticModel();
   const geometry::Pose<double> truth{150.0, -220.0, 120.0, 33.0 * kDeg, 0, 0};
