@@ -51,21 +51,24 @@ constexpr uint64_t Abs64(int64_t v) {
   return v < 0 ? uint64_t{0} - static_cast<uint64_t>(v) : static_cast<uint64_t>(v);
 }
 
-// floor(sqrt(v)), bit by bit: exact on every target, no FPU needed.
-constexpr uint32_t Isqrt64(uint64_t v) {
-  uint64_t result = 0;
-  uint64_t bit = uint64_t{1} << 62;
-  while (bit > v) bit >>= 2;
-  while (bit != 0) {
-    if (v >= result + bit) {
-      v -= result + bit;
-      result = (result >> 1) + bit;
-    } else {
-      result >>= 1;
-    }
-    bit >>= 2;
-  }
-  return static_cast<uint32_t>(result);
+// floor(sqrt(v)), exactly. A single-precision estimate (IEEE sqrt: the
+// Cortex-M4F's VSQRT, SSE on the host) is within ~300 of the root, one
+// Newton step in single precision brings it within a few units, and exact
+// integer steps finish: the result is the floor on every target whatever
+// the estimate, at ~80 instructions on the MCU instead of ~370 bit by bit.
+inline uint32_t Isqrt64(uint64_t v) {
+  if (v == 0) return 0;
+  const float root = __builtin_sqrtf(static_cast<float>(v));
+  uint64_t r = root >= 4294967295.0f ? 0xFFFFFFFFu : static_cast<uint64_t>(root);
+  if (r == 0) r = 1;
+  // v - r^2 is below 2^42 in magnitude here: exact in int64 (two's complement).
+  const int64_t diff = static_cast<int64_t>(v - r * r);
+  const int64_t step = static_cast<int64_t>(static_cast<float>(diff) / (2.0f * static_cast<float>(r)));
+  const int64_t moved = static_cast<int64_t>(r) + step;
+  r = moved < 1 ? 1 : (moved > 0xFFFFFFFF ? 0xFFFFFFFFu : static_cast<uint64_t>(moved));
+  while (r * r > v) --r;
+  while (r < 0xFFFFFFFFu && (r + 1) * (r + 1) <= v) ++r;
+  return static_cast<uint32_t>(r);
 }
 
 // round(n / d) for d > 0, halves away from zero.

@@ -3,8 +3,9 @@
 // power summed over the four channels over the residual noise power (window
 // variance of each channel minus every emitter's tone power, summed over the
 // channels). Unmodelled interferers (ambient flicker) count as noise.
-// Window-rate double arithmetic with + - * / only: bit-exact on MCU and host;
-// the divisions are once per window (soft double on the MCU).
+// Window-rate IEEE arithmetic with + - * / only (double for the powers,
+// single for the log): bit-exact on MCU and host; the divisions are once
+// per window (double is soft-float on the MCU).
 // The noise is computed once per window (WindowNoise), then each emitter's
 // SNR from it: O(K) per window.
 #pragma once
@@ -13,6 +14,7 @@
 
 #include "vlp/demod/window_result.h"
 #include "vlp/fixed/deterministic_log.h"
+#include "vlp/fixed/fixed_math.h"
 #include "vlp/ring/adc_frame.h"
 
 namespace vlp::impact {
@@ -20,18 +22,25 @@ namespace vlp::impact {
 inline constexpr int16_t kSnrFloorCb = -9999;
 inline constexpr int16_t kSnrCeilingCb = 20000;
 
+// |Z|^2 of a channel's sum in double: the parts shifted below 2^31 so that
+// their squares add exactly in 64 bits, one conversion, the shift put back
+// (2^-30 relative, far below the estimator's own error).
+inline double SquaredMagnitude(const demod::ChannelIq& z) {
+  const uint64_t ai = fixed::Abs64(z.i), aq = fixed::Abs64(z.q);
+  const int s = fixed::NormalizingShift(ai > aq ? ai : aq, 31);
+  const uint64_t i = ai >> s, q = aq >> s;
+  const double scale = static_cast<double>(uint64_t{1} << s);
+  return static_cast<double>(i * i + q * q) * scale * scale;
+}
+
 // Tone power (LSB^2) of an emitter over the four channels: sum A_c^2 / 2
-// with A_c = 2 |Z_c| / (W scale), from the full-precision sums (|i|, |q| <
-// 2^50 convert to double exactly; Q8 amplitudes would be too coarse for a
-// residual at 60 dB). inv_norm = 1 / (W scale), once per window.
+// with A_c = 2 |Z_c| / (W scale), from the full-precision sums (Q8
+// amplitudes would be too coarse for a residual at 60 dB). inv_norm =
+// 1 / (W scale), once per window.
 inline double TonePower(const demod::EmitterIq& e, double inv_norm) {
   double p = 0;
-  for (size_t c = 0; c < kChannels; ++c) {
-    const double i = static_cast<double>(e.channel[c].i) * inv_norm;
-    const double q = static_cast<double>(e.channel[c].q) * inv_norm;
-    p += 2 * (i * i + q * q);
-  }
-  return p;
+  for (size_t c = 0; c < kChannels; ++c) p += SquaredMagnitude(e.channel[c]);
+  return 2 * p * inv_norm * inv_norm;
 }
 
 struct WindowNoise {
@@ -71,10 +80,14 @@ inline WindowNoise EstimateWindowNoise(const demod::WindowResult& r) {
 inline int16_t SnrCentiDb(const WindowNoise& w, size_t k) {
   const double signal = w.tone[k];
   if (!w.valid || !(signal > 0)) return kSnrFloorCb;
-  const double cb = 1000.0 * fixed::DeterministicLog10(signal * w.inv_noise);
+  // Single precision from here (the FPU's): 1e-7 of a log is far below a
+  // centi-dB; ratios beyond 1e+-30 are clamped anyway.
+  const double ratio = signal * w.inv_noise;
+  const float r = ratio > 1e30 ? 1e30f : (ratio < 1e-30 ? 1e-30f : static_cast<float>(ratio));
+  const float cb = 1000.0f * fixed::DeterministicLog10f(r);
   if (cb >= kSnrCeilingCb) return kSnrCeilingCb;
   if (cb <= kSnrFloorCb) return kSnrFloorCb;
-  return static_cast<int16_t>(cb >= 0 ? cb + 0.5 : cb - 0.5);
+  return static_cast<int16_t>(cb >= 0 ? cb + 0.5f : cb - 0.5f);
 }
 
 // One emitter's SNR (computes the window's noise; prefer EstimateWindowNoise

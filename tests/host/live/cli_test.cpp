@@ -29,11 +29,11 @@ int RunVlp(const std::string& args, std::string* err = nullptr) {
 
 TEST(LiveCli, UartFileGivesDecodeThenLocate) {
   const calib::Calibration site = testing::Site(2);
-  const std::string calib = ::testing::TempDir() + "/live_cli_calib.toml";
+  const std::string calib = testing::TempPath("cli_calib.toml");
   calib::WriteCalibration(calib, site);
   const std::string uart =
       testing::WriteTemp("cli.bin", testing::UartStream(testing::Config(2), testing::Windows(site, 5)));
-  const std::string dir = ::testing::TempDir() + "/live_cli_";
+  const std::string dir = testing::TempPath("cli_");
   std::string err;
   ASSERT_EQ(RunVlp("live --uart-file " + uart + " --calib " + calib + " --out " + dir + "live.csv", &err), 0) << err;
   EXPECT_NE(err.find("5 windows (5 located"), std::string::npos) << err;
@@ -57,7 +57,7 @@ TEST(LiveCli, UartFileGivesDecodeThenLocate) {
 }
 
 TEST(LiveCli, MissingCanInterfaceIsOneLineAndStatus2) {
-  const std::string calib = ::testing::TempDir() + "/live_cli_calib2.toml";
+  const std::string calib = testing::TempPath("cli_calib2.toml");
   calib::WriteCalibration(calib, testing::Site(2));
   std::string err;
   EXPECT_EQ(RunVlp("live --can vlpnocan7 --calib " + calib, &err), 2);

@@ -1,5 +1,7 @@
 #include "live_test_data.h"
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -113,8 +115,13 @@ std::string CandumpLog(const protocol::StreamConfig& config, const std::vector<p
   return log;
 }
 
+// Per process: ctest runs the cases of these executables side by side.
+std::string TempPath(const std::string& name) {
+  return ::testing::TempDir() + "/live_test_" + std::to_string(::getpid()) + "_" + name;
+}
+
 std::string WriteTemp(const std::string& name, const std::string& content) {
-  const std::string path = ::testing::TempDir() + "/live_test_" + name;
+  const std::string path = TempPath(name);
   std::ofstream(path, std::ios::binary) << content;
   return path;
 }

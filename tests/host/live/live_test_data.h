@@ -31,6 +31,8 @@ std::string CandumpLine(const protocol::CanFrame& frame);
 std::string CandumpLog(const protocol::StreamConfig& config, const std::vector<protocol::WindowReport>& windows,
                        bool fd);
 
+// A file name of this process under the test temp dir.
+std::string TempPath(const std::string& name);
 std::string WriteTemp(const std::string& name, const std::string& content);
 
 // `vlp decode` (or `vlp decode --candump`) of the file, then `vlp locate`'s
