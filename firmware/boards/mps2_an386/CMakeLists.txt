@@ -3,7 +3,8 @@
 enable_language(C)
 set(_cortex_m ${CMAKE_CURRENT_SOURCE_DIR}/../cortex_m)
 add_executable(vlp_firmware board_mps2.cpp vectors.cpp ${_cortex_m}/startup.cpp ${_cortex_m}/smlald_mix_kernel.cpp
-               ${_cortex_m}/split_channel_stats.cpp)
+               ${_cortex_m}/split_channel_stats.cpp
+               ${_cortex_m}/smlal_resonator_kernel.cpp)
 set_target_properties(vlp_firmware PROPERTIES SUFFIX .elf)
 target_include_directories(vlp_firmware PRIVATE ${_cortex_m})
 target_link_libraries(vlp_firmware PRIVATE vlp_firmware_app)

@@ -10,7 +10,8 @@ configure_file(stm32_run_config.h.in ${CMAKE_CURRENT_BINARY_DIR}/stm32_run_confi
 
 add_executable(vlp_firmware board_stm32g474.cpp vectors.cpp ${_cortex_m}/startup.cpp
                ${_cortex_m}/smlald_mix_kernel.cpp
-               ${_cortex_m}/split_channel_stats.cpp)
+               ${_cortex_m}/split_channel_stats.cpp
+               ${_cortex_m}/smlal_resonator_kernel.cpp)
 set_target_properties(vlp_firmware PROPERTIES SUFFIX .elf)
 target_include_directories(vlp_firmware PRIVATE ${_cortex_m} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(vlp_firmware PRIVATE vlp_firmware_app)

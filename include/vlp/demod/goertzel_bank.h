@@ -1,21 +1,41 @@
 // FDMA Goertzel bank: K emitters x 4 channels. Same interface and
 // WindowResult as the IQ bank.
 //
-// The resonator runs over chunks of kChunkFrames samples (aligned to the
-// window start, the last one shorter) and restarts for each, so its state
-// stays in 32 bits — one 32x32->64 multiply per step, what an MCU does in
-// one instruction (SMMULR-class) and a host vectorises. Each chunk's result
-// Z' = s[L-1] - e^{-jw} s[L-2] = e^{jw(L-1)} sum_u x[t0+u] e^{-jwu} is
-// rotated by the exact NCO phase e^{-jw(t0+L-1)} and added to the window.
+// The resonator runs over runs of up to kGoertzelChunkFrames = 96 samples
+// (chunks aligned to the window start, the last one shorter; a chunk is cut
+// into runs as short as 63 where the int32 headroom needs it, see below) and
+// restarts for each, so its state stays in 32 bits: per step one 32x32 multiply-accumulate of
+// the coefficient's integer part and one rounded high-word multiply of its
+// fraction (MLA + SMMLAR on the Cortex-M4, vector lanes on the host). Each
+// run's result, rotated to absolute time,
+//   Z' e^{-jw(t0+L-1)} = s[L-1] e^{-jw(t0+L-1)} - s[L-2] e^{-jw(t0+L)},
+// is added to the window with the exact NCO phasor of t0+L-1 and that
+// phasor rotated on by w.
 //
 // Formats (docs/fixed-point.md):
-//   input    x << F, F = 21 - bits(max |rail|): 5 for 16-bit input, 9 for a
-//            12-bit ADC; Z's scale is 2^F (WindowResult::reference_scale).
-//            The feedback's rounding acts as input noise of 0.29 * 2^-F LSB.
-//   2cos(w)  Q30 int32 (rounded from double precision); within a 32-sample
-//            chunk its error moves the phase by < 32 * 2^-30 / sin(w) rad
-//   state    int32: |s[t]| <= |x|max 2^F sum_{u<=t}(u+1) <= 2^(F+bits) 528 < 2^31
-//   chunk Z' int64, window Z int64 (|Z| <= 2^(15+F) N < 2^40)
+//   input    x 2^F, F = 20 - bits(max |rail| - 1), so |x| 2^F <= 2^20: 5 for
+//            16-bit input, 9 for a 12-bit ADC; Z's scale is 2^F
+//            (WindowResult::reference_scale). The feedback's rounding acts
+//            as input noise of 0.29 * 2^-F LSB rms.
+//   2cos(w)  a = n + f 2^-32: integer n in [-2, 2], Q32 fraction f in
+//            [-2^31, 2^31), |a - 2cos w| <= 2^-33 and |a| <= 2 exactly;
+//            within a run its error moves the phase by < 96 * 2^-33 / sin w
+//   step     s = x - s2 + n s1 + floor((f s1 + 2^31) / 2^32), mod 2^32
+//   state    int32. Headroom: from rest, s[t] = sum_u (x[u] + e[u]) U_{t-u}(a/2)
+//            with U the Chebyshev polynomials of the second kind and the
+//            rounding |e| <= 1/2, so over a run of L samples
+//              |s| <= (2^20 + 1/2) B(L),  B(L) = sum_{m<L} |U_m(a/2)|,
+//            attained by x[u] = +-2^20 sign(U_{L-1-u}). Configure takes for
+//            every emitter the longest L <= 96 with (2^20 + 1/2) B(L) < 2^31
+//            (B evaluated in double, 1e-9 margin), the shortest of them for
+//            the bank. |U_m| <= m+1 for |a| <= 2 gives B(63) <= 2016, so L >= 63
+//            always (w near 0 or pi); at the 40-110 kHz emitters of 1 MS/s
+//            captures B(96) <= 250 and L = 96. Tested at the worst-case input
+//            for w = 0, pi and where L = 96 only just fits.
+//            Intermediate sums may wrap; the result is exact mod 2^32.
+//   run      s1 P0 - s2 P1 with Q30 phasors (|P| <= 2^30): |.| < 2^62,
+//            rounded to 2^F units
+//   window Z int64 (|Z| <= 2^(15+F) N < 2^40)
 #pragma once
 
 #include <stddef.h>
@@ -30,45 +50,132 @@
 
 namespace vlp::demod {
 
-// One Goertzel step for every lane (lane = emitter * 4 + channel), over len
-// samples: s = input[t][lane % 4] + round(coefficient * s1 / 2^30) - s2.
-// The interface BasicGoertzelBank is templated on; a faster kernel (host
-// SIMD, MCU assembly) must give the same bits (tests/core/demod).
+// The longest run (the bank's chunk), a multiple of 8 (the MCU's statistics
+// pass takes 8 samples a turn). Longer runs fit the headroom at most
+// frequencies but raise the feedback rounding's error at -60 dBFS (128:
+// 1.2e-4 of |Z| at N = 1000, beyond the 1e-4 of tests/core/demod).
+inline constexpr uint32_t kGoertzelChunkFrames = 96;
+// |input| <= 2^kGoertzelInputBits.
+inline constexpr int kGoertzelInputBits = 20;
+
+// 2cos(w) = integer + fraction * 2^-32 (see the formats above).
+struct ResonatorCoefficient {
+  int32_t integer;
+  int32_t fraction_q32;
+};
+
+// The coefficient of a frequency word, from double precision (+ - * / only,
+// so it is the same on every target).
+constexpr ResonatorCoefficient MakeResonatorCoefficient(uint32_t word) {
+  // cos(2 pi word / 2^32) by octant, as nco::PreciseSinQ30 does for sin.
+  const uint32_t phase = word + (uint32_t{1} << 30);  // sin(phase) = cos(w)
+  const uint32_t octant = phase >> 29;
+  const double r = 2.0 * nco::detail::kPi * static_cast<double>(phase & ((uint32_t{1} << 29) - 1)) / 4294967296.0;
+  const double q = nco::detail::kPi / 4 - r;
+  double v = 0;
+  switch (octant) {
+    case 0: v = nco::detail::SinSeries(r); break;
+    case 1: v = nco::detail::CosSeries(q); break;
+    case 2: v = nco::detail::CosSeries(r); break;
+    case 3: v = nco::detail::SinSeries(q); break;
+    case 4: v = -nco::detail::SinSeries(r); break;
+    case 5: v = -nco::detail::CosSeries(q); break;
+    case 6: v = -nco::detail::CosSeries(r); break;
+    default: v = -nco::detail::SinSeries(q); break;
+  }
+  const double a = 2.0 * v;  // in [-2, 2]
+  int32_t integer = a >= 0 ? static_cast<int32_t>(a + 0.5) : -static_cast<int32_t>(-a + 0.5);
+  const double f = (a - integer) * 4294967296.0;  // exact difference; |f| <= 2^31
+  int64_t fraction = f >= 0 ? static_cast<int64_t>(f + 0.5) : -static_cast<int64_t>(-f + 0.5);
+  if (fraction >= (int64_t{1} << 31)) {  // a = n + 1/2 exactly: the same value as (n + 1) - 1/2
+    integer += 1;
+    fraction -= int64_t{1} << 32;
+  }
+  // |a| <= 2 holds for the result: n = 2 only with f <= 0, n = -2 only with f >= 0.
+  return {integer, static_cast<int32_t>(fraction)};
+}
+
+// The longest run from rest, up to max_length, over which the state stays
+// in int32 for every input |x| <= 2^20: (2^20 + 1/2) B(L) < 2^31 with
+// B(L) = sum_{m<L} |U_m(a/2)| (the headroom proof above). Double arithmetic
+// with + - * only, so every target picks the same length; the 1e-9 margin
+// covers the recurrence's rounding (~1e-13 relative at 128 terms).
+inline uint32_t HeadroomRunLength(ResonatorCoefficient c, uint32_t max_length) {
+  const double a = static_cast<double>(c.integer) + static_cast<double>(c.fraction_q32) / 4294967296.0;
+  const double limit = 2147483648.0 * (1 - 1e-9) / (1048576.0 + 0.5);
+  double previous = 0, u = 1, b = 0;  // U_{m-1}, U_m, B(m)
+  for (uint32_t length = 1; length <= max_length; ++length) {
+    b += u < 0 ? -u : u;
+    if (b >= limit) return length - 1;
+    const double next = a * u - previous;
+    previous = u;
+    u = next;
+  }
+  return max_length;
+}
+
+// nco::CosSinQ30(phase), the same integers, written with 32x32->64
+// products only (each operand below is within int32: |residual| <= 2^21,
+// |d| < 2^23, table entries <= 2^30), which a Cortex-M4 does in one SMULL.
+constexpr nco::CosSin ChunkPhasorQ30(uint32_t phase) {
+  constexpr int kIndexShift = 32 - nco::kSineTableBits;
+  const uint32_t index = (phase + (uint32_t{1} << (kIndexShift - 1))) >> kIndexShift;
+  const int32_t residual = static_cast<int32_t>(phase - (index << kIndexShift));
+  const uint32_t i = index & (nco::kSineTableSize - 1);
+  const int32_t s0 = nco::kSineTable.value[i];
+  const int32_t c0 = nco::kSineTable.value[(i + nco::kSineTableSize / 4) & (nco::kSineTableSize - 1)];
+  constexpr int32_t kPiQ29 = 1686629713;  // as in CosSinQ30
+  const int32_t d = static_cast<int32_t>((int64_t{residual} * kPiQ29 + (int64_t{1} << 28)) >> 29);
+  const int32_t half_d2 = static_cast<int32_t>((int64_t{d} * d + (int64_t{1} << 31)) >> 32);
+  const int64_t sin = s0 + ((int64_t{d} * c0 + (int64_t{1} << 30)) >> 31) -
+                      ((int64_t{half_d2} * s0 + (int64_t{1} << 30)) >> 31);
+  const int64_t cos = c0 - ((int64_t{d} * s0 + (int64_t{1} << 30)) >> 31) -
+                      ((int64_t{half_d2} * c0 + (int64_t{1} << 30)) >> 31);
+  return {static_cast<int32_t>(cos), static_cast<int32_t>(sin)};
+}
+
+// p e^{j step} in Q30, rounded (each part < 2^31 * 2^30 before the shift):
+// the phasor one sample on, 2^-31 from CosSinQ30's own (plus its 4.8e-9).
+constexpr nco::CosSin RotateQ30(nco::CosSin p, nco::CosSin step) {
+  const int32_t minus_sin = -p.sin;
+  return {static_cast<int32_t>((int64_t{p.cos} * step.cos + int64_t{minus_sin} * step.sin + (int64_t{1} << 29)) >> 30),
+          static_cast<int32_t>((int64_t{p.sin} * step.cos + int64_t{p.cos} * step.sin + (int64_t{1} << 29)) >> 30)};
+}
+
+// One resonator step, the reference arithmetic every kernel reproduces.
+constexpr int32_t ResonatorStep(int32_t x, int32_t s1, int32_t s2, int32_t integer, int32_t fraction_q32) {
+  const int64_t feedback = int64_t{integer} * s1 + ((int64_t{fraction_q32} * s1 + (int64_t{1} << 31)) >> 32);
+  // Within int32 by the headroom above; outside it, every kernel wraps alike.
+  return static_cast<int32_t>(static_cast<uint32_t>(static_cast<uint64_t>(int64_t{x} - s2 + feedback)));
+}
+
+// The resonators of lanes 0..lanes-1 (lane = emitter * 4 + channel) over len
+// samples from the states given: lane l reads input[t][l % 4] and has
+// coefficient (coefficient[2l], coefficient[2l+1]) = (integer, Q32 fraction),
+// s1_state = s[t-1], s2_state = s[t-2]. The interface BasicGoertzelBank is
+// templated on; a faster kernel (host SIMD, MCU assembly) must give the same
+// bits (tests/host/kernels, and the fw-qemu runs against the host replay).
 struct PortableResonatorKernel {
   static void Run(const int32_t (*input)[kChannels], uint32_t len, const int32_t* coefficient,
                   int32_t* s1_state, int32_t* s2_state, size_t lanes) {
-    // Eight lanes (two emitters x four channels) advance together, their
-    // state in locals: independent chains, and a fixed-width inner loop that
-    // compilers vectorise (callers pad the lane arrays to a multiple of 8).
-    constexpr size_t kGroup = 2 * kChannels;
-    for (size_t g = 0; g < lanes; g += kGroup) {
-      int32_t s1[kGroup], s2[kGroup], c[kGroup];
-      for (size_t l = 0; l < kGroup; ++l) {
-        s1[l] = s1_state[g + l];
-        s2[l] = s2_state[g + l];
-        c[l] = coefficient[g + l];
-      }
+    for (size_t l = 0; l < lanes; ++l) {
+      const int32_t integer = coefficient[2 * l], fraction = coefficient[2 * l + 1];
+      int32_t s1 = s1_state[l], s2 = s2_state[l];
       for (uint32_t t = 0; t < len; ++t) {
-        for (size_t l = 0; l < kGroup; ++l) {
-          const int32_t feedback =
-              static_cast<int32_t>((static_cast<int64_t>(c[l]) * s1[l] + (int64_t{1} << 29)) >> 30);
-          const int32_t s = input[t][l % kChannels] + feedback - s2[l];
-          s2[l] = s1[l];
-          s1[l] = s;
-        }
+        const int32_t s = ResonatorStep(input[t][l % kChannels], s1, s2, integer, fraction);
+        s2 = s1;
+        s1 = s;
       }
-      for (size_t l = 0; l < kGroup; ++l) {
-        s1_state[g + l] = s1[l];
-        s2_state[g + l] = s2[l];
-      }
+      s1_state[l] = s1;
+      s2_state[l] = s2;
     }
   }
 };
 
 template <class ResonatorKernel, class StatsKernel = PortableChannelStats>
-class BasicGoertzelBank
-    : public ChunkedWindowBank<BasicGoertzelBank<ResonatorKernel, StatsKernel>, 32, StatsKernel> {
-  using Base = ChunkedWindowBank<BasicGoertzelBank<ResonatorKernel, StatsKernel>, 32, StatsKernel>;
+class BasicGoertzelBank : public ChunkedWindowBank<BasicGoertzelBank<ResonatorKernel, StatsKernel>,
+                                                   kGoertzelChunkFrames, StatsKernel> {
+  using Base = ChunkedWindowBank<BasicGoertzelBank<ResonatorKernel, StatsKernel>, kGoertzelChunkFrames, StatsKernel>;
   friend Base;
 
  public:
@@ -86,82 +193,115 @@ class BasicGoertzelBank
     const uint32_t low = static_cast<uint32_t>(-static_cast<int32_t>(config.clip_low));
     const uint32_t high = static_cast<uint32_t>(config.clip_high < 0 ? 0 : config.clip_high);
     // Samples beyond the rails are held at the rail (and counted as
-    // clipped), so the format follows the rails.
-    const uint32_t max_abs = low > high ? low : high;
-    input_shift_ = 21 - fixed::BitLength(max_abs > 32768u ? 32768u : max_abs);
+    // clipped), so the format follows the rails: |x| 2^F <= 2^20.
+    uint32_t max_abs = low > high ? low : high;
+    if (max_abs > 32768u) max_abs = 32768u;
+    input_shift_ = kGoertzelInputBits - fixed::BitLength(max_abs > 0 ? max_abs - 1 : 0);
     if (input_shift_ > 14) input_shift_ = 14;
+    run_length_ = kGoertzelChunkFrames;
     for (size_t k = 0; k < num_emitters_; ++k) {
       word_[k] = config.emitter[k].frequency_word;
-      const nco::CosSin cs = nco::PreciseCosSinQ30(word_[k]);
-      cos_q30_[k] = cs.cos;
-      sin_q30_[k] = cs.sin;
-      const int64_t two_cos = int64_t{2} * cs.cos;  // Q30, |.| <= 2^31 - 2
-      for (size_t c = 0; c < kChannels; ++c) two_cos_q30_[k * kChannels + c] = static_cast<int32_t>(two_cos);
+      step_[k] = nco::PreciseCosSinQ30(word_[k]);
+      const ResonatorCoefficient a = MakeResonatorCoefficient(word_[k]);
+      const uint32_t fits = HeadroomRunLength(a, kGoertzelChunkFrames);
+      if (fits < run_length_) run_length_ = fits;
+      for (size_t c = 0; c < kChannels; ++c) {
+        coefficient_[2 * (k * kChannels + c)] = a.integer;
+        coefficient_[2 * (k * kChannels + c) + 1] = a.fraction_q32;
+      }
     }
-    for (auto& v : s1_) v = 0;
-    for (auto& v : s2_) v = 0;
   }
 
   uint32_t reference_scale() const { return uint32_t{1} << input_shift_; }
+  // The resonator's run length (63..96; see the headroom above).
+  uint32_t run_length() const { return run_length_; }
 
  private:
-  // The resonators' input (held at the rails, weighted, in Q(F)), then the
-  // resonators over it.
-  uint32_t MixSegment(const AdcFrame* frames, uint32_t len, const int32_t* weights,
-                      uint32_t /*chunk_position*/) {
-    const int shift = input_shift_;
+  // The resonators' input (held at the rails, weighted, in Q(F)) for the
+  // open chunk; the resonators run over it when it closes. The statistics
+  // come from the split pass (fast on the MCU); its rows are scratch.
+  uint32_t MixSegment(const AdcFrame* frames, uint32_t len, const int32_t* weights, uint32_t chunk_position) {
+    const uint32_t clipped = Base::SplitAndAccumulateStats(frames, len, &scratch_rows_[0][0], kScratchStride);
+    int32_t (*input)[kChannels] = input_ + chunk_position;
+    const int32_t scale = int32_t{1} << input_shift_;
     if (weights != nullptr) {
+      // round(x w 2^F / 2^15) = (x w + 2^(14-F)) >> (15-F) for F <= 14;
+      // |x w| < 2^30.
+      const int down = 15 - input_shift_;
+      const int32_t half = (int32_t{1} << down) >> 1;
       for (uint32_t t = 0; t < len; ++t) {
-        for (size_t c = 0; c < kChannels; ++c) {
-          const int64_t v = Clamp(frames[t].ch[c]);
-          input_[t][c] = static_cast<int32_t>((v * weights[t] * (int64_t{1} << shift) + (1 << 14)) >> 15);
-        }
+        const int32_t w = weights[t];
+        for (size_t c = 0; c < kChannels; ++c) input[t][c] = (Clamp(frames[t].ch[c]) * w + half) >> down;
+      }
+    } else if (clipped != 0) {
+      for (uint32_t t = 0; t < len; ++t) {
+        for (size_t c = 0; c < kChannels; ++c) input[t][c] = Clamp(frames[t].ch[c]) * scale;
       }
     } else {
+      // Every sample strictly inside the rails: nothing to hold.
       for (uint32_t t = 0; t < len; ++t) {
-        for (size_t c = 0; c < kChannels; ++c) input_[t][c] = Clamp(frames[t].ch[c]) * (1 << shift);
+        const AdcFrame f = frames[t];
+        input[t][0] = f.ch[0] * scale;
+        input[t][1] = f.ch[1] * scale;
+        input[t][2] = f.ch[2] * scale;
+        input[t][3] = f.ch[3] * scale;
       }
     }
-    ResonatorKernel::Run(input_, len, two_cos_q30_, s1_, s2_, num_emitters_ * kChannels);
-    return Base::AccumulateStats(frames, len);
+    return clipped;
   }
 
   int32_t Clamp(int32_t v) const { return v < clip_low_ ? clip_low_ : (v > clip_high_ ? clip_high_ : v); }
 
-  // Z += (s1 - e^{-jw} s2) e^{-jw(t0 + L - 1)} for every lane; restart.
+  // The resonators from rest over each run of the chunk, then
+  // Z += s[L-1] e^{-jw(t0+L-1)} - s[L-2] e^{-jw(t0+L)} for every lane, and
+  // the states back to rest.
   void CloseChunk(uint32_t chunk_start, uint32_t chunk_length) {
+    for (uint32_t done = 0; done < chunk_length; done += run_length_) {
+      const uint32_t len = chunk_length - done < run_length_ ? chunk_length - done : run_length_;
+      ResonatorKernel::Run(input_ + done, len, coefficient_, s1_, s2_, num_emitters_ * kChannels);
+      AddRun(chunk_start + done + len);
+    }
+  }
+
+  void AddRun(uint32_t end) {  // end: the run's last sample + 1, mod 2^32 as the phase
     auto& sums = Base::window_sums();
     for (size_t k = 0; k < num_emitters_; ++k) {
-      const nco::CosSin rot = nco::CosSinQ30(word_[k] * (chunk_start + chunk_length - 1));
+      const nco::CosSin p0 = ChunkPhasorQ30(word_[k] * (end - 1));
+      const nco::CosSin p1 = RotateQ30(p0, step_[k]);
+      const int32_t minus_cos1 = -p1.cos, minus_sin0 = -p0.sin;  // |.| <= 2^30
+      int32_t* s1 = s1_ + k * kChannels;
+      int32_t* s2 = s2_ + k * kChannels;
       for (size_t c = 0; c < kChannels; ++c) {
-        const size_t l = k * kChannels + c;
-        const int64_t s1 = s1_[l], s2 = s2_[l];
-        const int64_t re = s1 - ((cos_q30_[k] * s2 + (int64_t{1} << 29)) >> 30);
-        const int64_t im = (sin_q30_[k] * s2 + (int64_t{1} << 29)) >> 30;
-        // (re + j im)(cos - j sin) = (re cos + im sin) + j (im cos - re sin)
-        sums[k][c].i += fixed::MulQ30Round(re, rot.cos) + fixed::MulQ30Round(im, rot.sin);
-        sums[k][c].q += fixed::MulQ30Round(im, rot.cos) - fixed::MulQ30Round(re, rot.sin);
-        s1_[l] = 0;
-        s2_[l] = 0;
+        const int32_t a = s1[c], b = s2[c];
+        // a e^{-j phi0} - b e^{-j phi1}: 32x32 products, sums below 2^62.
+        const int64_t re = int64_t{a} * p0.cos + int64_t{b} * minus_cos1 + (int64_t{1} << 29);
+        const int64_t im = int64_t{a} * minus_sin0 + int64_t{b} * p1.sin + (int64_t{1} << 29);
+        sums[k][c].i += re >> 30;
+        sums[k][c].q += im >> 30;
+        s1[c] = 0;
+        s2[c] = 0;
       }
     }
   }
+
+  static constexpr size_t kScratchStride = kGoertzelChunkFrames;  // even: word-aligned rows
 
   size_t num_emitters_ = 0;
   int16_t clip_low_ = -32768;
   int16_t clip_high_ = 32767;
   int input_shift_ = 5;
+  uint32_t run_length_ = kGoertzelChunkFrames;
   uint32_t word_[kMaxEmitters] = {};
-  int32_t cos_q30_[kMaxEmitters] = {};
-  int32_t sin_q30_[kMaxEmitters] = {};
-  int32_t two_cos_q30_[kLanes] = {};  // per lane, so the kernel's loop is uniform
-  int32_t s1_[kLanes] = {};
+  nco::CosSin step_[kMaxEmitters] = {};  // e^{jw}, Q30 from double precision
+  int32_t coefficient_[2 * kLanes] = {};  // per lane, so the kernel's loop is uniform
+  int32_t s1_[kLanes] = {};  // at rest between chunks
   int32_t s2_[kLanes] = {};
-  int32_t input_[kChunkFrames][kChannels] = {};
+  int32_t input_[kGoertzelChunkFrames][kChannels] = {};
+  alignas(4) int16_t scratch_rows_[kChannels][kScratchStride] = {};
 };
 
-// The bank with the portable kernel (what the firmware and, unless it picks
-// a SIMD kernel, the host replay run).
+// The bank with the portable kernel (what the host replay runs unless it
+// picks a SIMD kernel).
 using GoertzelBank = BasicGoertzelBank<PortableResonatorKernel>;
 
 }  // namespace vlp::demod

@@ -216,7 +216,7 @@ TEST(GoertzelBank, SamplesBeyondTheRailsAreHeldAndCounted) {
   config.clip_low = -2048;
   config.clip_high = 2047;
   GoertzelBank bank(config);
-  EXPECT_EQ(bank.reference_scale(), 1u << 9);
+  EXPECT_EQ(bank.reference_scale(), 1u << 9);  // |rail| 2^F = 2^20
   std::vector<AdcFrame> frames(1000);
   for (size_t t = 0; t < frames.size(); ++t)
     for (auto& v : frames[t].ch) v = (t / 10) % 2 ? 32767 : -32768;
