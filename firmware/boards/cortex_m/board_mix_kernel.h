@@ -1,5 +1,6 @@
 // The core's kernels on the Cortex-M4F boards (firmware/app/receiver_app.cpp):
-// SMLALD for the IQ bank's mixing, SMLAL for the Goertzel resonators, and
+// SMLALD for the IQ bank's mixing, SUB/MLA/SMMLAR steps for the Goertzel
+// resonators (SmlalResonatorKernel, named for its first version), and
 // the split + statistics passes.
 #pragma once
 
