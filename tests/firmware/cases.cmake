@@ -32,16 +32,17 @@ function(vlp_firmware_cases kind runner tools)
   set(odd_cfg "fs=1000000 window=999 emitter=1:50000 emitter=2:70000 emitter=3:90000 psd_mm=9.0")
   # A 9-bit ADC's rails (-256, 255) inside the capture's range (-410..485): both clip.
   set(clip_cfg "fs=1000000 window=1000 emitter=1:50000 emitter=2:70000 emitter=3:90000 psd_mm=9.0 adc_bits=9")
-  set(names iq_three goertzel_three iq_eight goertzel_eight iq_lab iq_odd_window iq_clipped goertzel_clipped
-      overrun_iq overrun_goertzel)
-  set(captures three three eight eight lab three three three three three)
+  set(names iq_three goertzel_three iq_eight goertzel_eight iq_lab goertzel_lab iq_odd_window iq_clipped
+      goertzel_clipped overrun_iq overrun_goertzel)
+  set(captures three three eight eight lab lab three three three three three)
   set(r "dma_rate_percent=${exact_rate}")
   set(configs "method=iq ${r} ${three_cfg}" "method=goertzel ${r} ${three_cfg}" "method=iq ${r} ${eight_cfg}"
-      "method=goertzel ${r} ${eight_cfg}" "method=iq ${r} ${lab_cfg}" "method=iq ${r} ${odd_cfg}"
+      "method=goertzel ${r} ${eight_cfg}" "method=iq ${r} ${lab_cfg}" "method=goertzel ${r} ${lab_cfg}"
+      "method=iq ${r} ${odd_cfg}"
       "method=iq ${r} ${clip_cfg}" "method=goertzel ${r} ${clip_cfg}"
       "method=iq dma_rate_percent=${overrun_rate} ${three_cfg}"
       "method=goertzel dma_rate_percent=${overrun_rate} ${three_cfg}")
-  set(expects same same same same same same same same overrun overrun)
+  set(expects same same same same same same same same same overrun overrun)
   if(kind STREQUAL "host")
     list(APPEND names dropped_frames_and_can_classic dropped_frames_and_can_fd)
     list(APPEND captures three eight)

@@ -4,7 +4,8 @@
 // states and coefficients and the shared input sample in registers. Per
 // sample and group: one LDR of x, then per lane SUB (x - s2), MLA (+ n s1)
 // and SMMLAR (+ round(f s1 / 2^32)): 1 + 3 n instructions, 3.33 per lane
-// step for a group of three. That is ResonatorStep (vlp/demod/goertzel_bank.h)
+// step for a group of three (3.25 for four lanes of n = 2, see below).
+// That is ResonatorStep (vlp/demod/goertzel_bank.h)
 // in the same 32-bit arithmetic: the same bits (the fw-qemu tests compare
 // with the host replay). The name is the earlier SMLAL kernel's, which
 // board_mix_kernel.h refers to.
@@ -29,11 +30,54 @@ struct ResonatorGroupArgs {
   int32_t* s2;
 };
 
+// The same over an int16 row (the statistics split's), x = row[t] 2^shift:
+// LDRSH for LDR and RSB with the operand shifted for SUB, so the int32
+// input pass goes. One function per group size and shift, for the shifts
+// of 16-bit data (5) and a 12-bit ADC (9); RunsRows says which.
+struct ResonatorRowGroupArgs {
+  const int16_t* x;  // &row[0], samples 2 bytes apart
+  uint32_t len;
+  const int32_t* coefficient;
+  int32_t* s1;
+  int32_t* s2;
+};
+
 extern "C" {
 void vlp_resonate_lanes1(const ResonatorGroupArgs* group);
 void vlp_resonate_lanes2(const ResonatorGroupArgs* group);
 void vlp_resonate_lanes3(const ResonatorGroupArgs* group);
+void vlp_resonate_rows1_shift5(const ResonatorRowGroupArgs* group);
+void vlp_resonate_rows2_shift5(const ResonatorRowGroupArgs* group);
+void vlp_resonate_rows3_shift5(const ResonatorRowGroupArgs* group);
+void vlp_resonate_rows1_shift9(const ResonatorRowGroupArgs* group);
+void vlp_resonate_rows2_shift9(const ResonatorRowGroupArgs* group);
+void vlp_resonate_rows3_shift9(const ResonatorRowGroupArgs* group);
+// Four lanes whose integer parts n are all 2 (40-110 kHz at 1 MS/s): n s1
+// as an ADD with the operand shifted left by one, the same bits as MLA
+// mod 2^32, and the freed coefficient registers carry a fourth lane (3.25
+// instructions per lane step).
+void vlp_resonate_lanes4_n2(const ResonatorGroupArgs* group);
+void vlp_resonate_rows4_n2_shift5(const ResonatorRowGroupArgs* group);
+void vlp_resonate_rows4_n2_shift9(const ResonatorRowGroupArgs* group);
 }
+
+// demod::PortableResonatorKernel::AddRuns in assembly (count >= 1):
+// ChunkPhasorQ30's rounded products as SMMULR of operands scaled by 2 or 8
+// (floor((2 d c + 2^31) / 2^32) = floor((d c + 2^30) / 2^31), all operands
+// within int32), RotateQ30 and each lane's two 64-bit sums with SMLAL
+// pairs, the states zeroed on the way: ~40 instructions an emitter plus 25
+// a lane, against GCC's ~80 (it widens half_d2 to a 64x64 multiply) and 33.
+struct RunRotationArgs {
+  uint32_t last;
+  const uint32_t* word;
+  const nco::CosSin* step;
+  int32_t* s1;
+  int32_t* s2;
+  demod::ChannelIq (*sums)[kChannels];
+  uint32_t count;
+  const int32_t* sine_table;  // nco::kSineTable.value, 1024 entries
+};
+extern "C" void vlp_add_runs(const RunRotationArgs* args);
 
 struct SmlalResonatorKernel {
   static constexpr uint32_t kMaxRun = demod::kGoertzelChunkFrames;  // the unrolled steps
@@ -47,6 +91,11 @@ struct SmlalResonatorKernel {
         for (size_t i = 0; i < count;) {
           const size_t l = c + kChannels * i;
           const ResonatorGroupArgs group{&input[0][c], here, coefficient + 2 * l, s1_state + l, s2_state + l};
+          if (count - i >= 4 && AllIntegersTwo(coefficient + 2 * l)) {
+            vlp_resonate_lanes4_n2(&group);
+            i += 4;
+            continue;
+          }
           const size_t n = count - i >= 3 ? 3 : count - i;
           if (n == 3) {
             vlp_resonate_lanes3(&group);
@@ -59,6 +108,56 @@ struct SmlalResonatorKernel {
         }
       }
       input += here;
+      len -= here;
+    }
+  }
+
+  static void AddRuns(uint32_t last, const uint32_t* word, const nco::CosSin* step, int32_t* s1, int32_t* s2,
+                      demod::ChannelIq (*sums)[kChannels], size_t count) {
+    static_assert(nco::kSineTableBits == 10, "vlp_add_runs indexes a 1024-entry table");
+    static_assert(sizeof(demod::ChannelIq) == 16, "vlp_add_runs: {int64 i, q}");
+    if (count == 0) return;
+    const RunRotationArgs args{last, word, step, s1, s2, sums, static_cast<uint32_t>(count), nco::kSineTable.value};
+    vlp_add_runs(&args);
+  }
+
+  // Lanes l, l + 4, l + 8, l + 12 (coefficient pairs 8 entries apart) all
+  // of integer part 2: the four-lane kernels.
+  static bool AllIntegersTwo(const int32_t* coefficient) {
+    return coefficient[0] == 2 && coefficient[8] == 2 && coefficient[16] == 2 && coefficient[24] == 2;
+  }
+
+  static constexpr bool RunsRows(int shift) { return shift == 5 || shift == 9; }
+
+  // demod::PortableResonatorKernel::RunRows for RunsRows(shift).
+  static void RunRows(const int16_t* channel0, size_t stride, int shift, uint32_t len, const int32_t* coefficient,
+                      int32_t* s1_state, int32_t* s2_state, size_t lanes) {
+    using Group = void (*)(const ResonatorRowGroupArgs*);
+    static constexpr Group kShift5[3] = {vlp_resonate_rows1_shift5, vlp_resonate_rows2_shift5,
+                                         vlp_resonate_rows3_shift5};
+    static constexpr Group kShift9[3] = {vlp_resonate_rows1_shift9, vlp_resonate_rows2_shift9,
+                                         vlp_resonate_rows3_shift9};
+    const Group* group_of_size = shift == 5 ? kShift5 : kShift9;
+    const Group four_of_n2 = shift == 5 ? vlp_resonate_rows4_n2_shift5 : vlp_resonate_rows4_n2_shift9;
+    while (len > 0) {
+      const uint32_t here = len < kMaxRun ? len : kMaxRun;
+      for (size_t c = 0; c < kChannels && c < lanes; ++c) {
+        const size_t count = (lanes - c + kChannels - 1) / kChannels;  // lanes c, c + 4, ...
+        for (size_t i = 0; i < count;) {
+          const size_t l = c + kChannels * i;
+          const ResonatorRowGroupArgs group{channel0 + c * stride, here, coefficient + 2 * l, s1_state + l,
+                                            s2_state + l};
+          if (count - i >= 4 && AllIntegersTwo(coefficient + 2 * l)) {
+            four_of_n2(&group);
+            i += 4;
+            continue;
+          }
+          const size_t n = count - i >= 3 ? 3 : count - i;
+          group_of_size[n - 1](&group);
+          i += n;
+        }
+      }
+      channel0 += here;
       len -= here;
     }
   }

@@ -91,6 +91,16 @@ struct NoResonatorKernel {
                                             int32_t*, size_t) {
     asm volatile("" : : "r"(input) : "memory");
   }
+  static constexpr bool RunsRows(int) { return true; }
+  __attribute__((noinline)) static void RunRows(const int16_t* rows, size_t, int, uint32_t, const int32_t*, int32_t*,
+                                                int32_t*, size_t) {
+    asm volatile("" : : "r"(rows) : "memory");
+  }
+  // The rotation is the bank's per-run work, not the kernel's: kept.
+  static void AddRuns(uint32_t last, const uint32_t* word, const vlp::nco::CosSin* step, int32_t* s1, int32_t* s2,
+                      vlp::demod::ChannelIq (*sums)[vlp::kChannels], size_t count) {
+    vlp::demod::PortableResonatorKernel::AddRuns(last, word, step, s1, s2, sums, count);
+  }
 };
 using NoKernelBanks =
     Banks<vlp::demod::BasicIqDemodulatorBank<NoMixKernel>, vlp::demod::BasicGoertzelBank<NoResonatorKernel>>;

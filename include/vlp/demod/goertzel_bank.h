@@ -170,6 +170,51 @@ struct PortableResonatorKernel {
       s2_state[l] = s2;
     }
   }
+
+  // The same over int16 rows, x = row[c * stride + t] * 2^shift (the
+  // statistics split's rows, held at the rails): what Run gives on that
+  // int32 input. A kernel whose RunsRows(shift) is false gets the int32
+  // input instead.
+  static constexpr bool RunsRows(int /*shift*/) { return true; }
+  static void RunRows(const int16_t* channel0, size_t stride, int shift, uint32_t len, const int32_t* coefficient,
+                      int32_t* s1_state, int32_t* s2_state, size_t lanes) {
+    const int32_t scale = int32_t{1} << shift;
+    for (size_t l = 0; l < lanes; ++l) {
+      const int16_t* row = channel0 + (l % kChannels) * stride;
+      const int32_t integer = coefficient[2 * l], fraction = coefficient[2 * l + 1];
+      int32_t s1 = s1_state[l], s2 = s2_state[l];
+      for (uint32_t t = 0; t < len; ++t) {
+        const int32_t s = ResonatorStep(row[t] * scale, s1, s2, integer, fraction);
+        s2 = s1;
+        s1 = s;
+      }
+      s1_state[l] = s1;
+      s2_state[l] = s2;
+    }
+  }
+
+  // Each run's result into the window: for emitters k < count, P0 =
+  // ChunkPhasorQ30(word[k] last) (last: the run's last sample) and P1 =
+  // RotateQ30(P0, step[k]), then for its lanes l = 4k + c
+  //   sums[k][c] += s1[l] conj(P0) - s2[l] conj(P1)
+  // (32x32 products, sums below 2^62, rounded to 2^F units) and the
+  // states back to rest.
+  static void AddRuns(uint32_t last, const uint32_t* word, const nco::CosSin* step, int32_t* s1, int32_t* s2,
+                      ChannelIq (*sums)[kChannels], size_t count) {
+    for (size_t k = 0; k < count; ++k) {
+      const nco::CosSin p0 = ChunkPhasorQ30(word[k] * last);
+      const nco::CosSin p1 = RotateQ30(p0, step[k]);
+      const int32_t minus_cos1 = -p1.cos, minus_sin0 = -p0.sin;  // |.| <= 2^30
+      for (size_t c = 0; c < kChannels; ++c) {
+        const size_t l = k * kChannels + c;
+        const int32_t a = s1[l], b = s2[l];
+        sums[k][c].i += (int64_t{a} * p0.cos + int64_t{b} * minus_cos1 + (int64_t{1} << 29)) >> 30;
+        sums[k][c].q += (int64_t{a} * minus_sin0 + int64_t{b} * p1.sin + (int64_t{1} << 29)) >> 30;
+        s1[l] = 0;
+        s2[l] = 0;
+      }
+    }
+  }
 };
 
 template <class ResonatorKernel, class StatsKernel = PortableChannelStats>
@@ -217,13 +262,28 @@ class BasicGoertzelBank : public ChunkedWindowBank<BasicGoertzelBank<ResonatorKe
   uint32_t run_length() const { return run_length_; }
 
  private:
-  // The resonators' input (held at the rails, weighted, in Q(F)) for the
-  // open chunk; the resonators run over it when it closes. The statistics
-  // come from the split pass (fast on the MCU); its rows are scratch.
+  // The resonators' input for the open chunk; they run over it when it
+  // closes. Untapered chunks (most): the statistics split's int16 rows,
+  // written at the chunk position and held at the rails here where the
+  // split counted clipped samples; the kernel scales them by 2^F. A chunk
+  // with a tapered segment (or a kernel that cannot take rows at this F):
+  // int32 input_, weighted and in Q(F).
   uint32_t MixSegment(const AdcFrame* frames, uint32_t len, const int32_t* weights, uint32_t chunk_position) {
-    const uint32_t clipped = Base::SplitAndAccumulateStats(frames, len, &scratch_rows_[0][0], kScratchStride);
+    if (chunk_position == 0) rows_only_ = ResonatorKernel::RunsRows(input_shift_);
+    int16_t* rows = &scratch_rows_[0][chunk_position];
+    const uint32_t clipped = Base::SplitAndAccumulateStats(frames, len, rows, kScratchStride);
+    if (clipped != 0) {
+      for (size_t c = 0; c < kChannels; ++c) {
+        int16_t* row = rows + c * kScratchStride;
+        for (uint32_t t = 0; t < len; ++t) row[t] = static_cast<int16_t>(Clamp(row[t]));
+      }
+    }
+    if (weights != nullptr && rows_only_) {
+      RowsToInput(0, chunk_position);
+      rows_only_ = false;
+    }
+    if (rows_only_) return clipped;
     int32_t (*input)[kChannels] = input_ + chunk_position;
-    const int32_t scale = int32_t{1} << input_shift_;
     if (weights != nullptr) {
       // round(x w 2^F / 2^15) = (x w + 2^(14-F)) >> (15-F) for F <= 14;
       // |x w| < 2^30.
@@ -231,23 +291,20 @@ class BasicGoertzelBank : public ChunkedWindowBank<BasicGoertzelBank<ResonatorKe
       const int32_t half = (int32_t{1} << down) >> 1;
       for (uint32_t t = 0; t < len; ++t) {
         const int32_t w = weights[t];
-        for (size_t c = 0; c < kChannels; ++c) input[t][c] = (Clamp(frames[t].ch[c]) * w + half) >> down;
-      }
-    } else if (clipped != 0) {
-      for (uint32_t t = 0; t < len; ++t) {
-        for (size_t c = 0; c < kChannels; ++c) input[t][c] = Clamp(frames[t].ch[c]) * scale;
+        for (size_t c = 0; c < kChannels; ++c) input[t][c] = (rows[c * kScratchStride + t] * w + half) >> down;
       }
     } else {
-      // Every sample strictly inside the rails: nothing to hold.
-      for (uint32_t t = 0; t < len; ++t) {
-        const AdcFrame f = frames[t];
-        input[t][0] = f.ch[0] * scale;
-        input[t][1] = f.ch[1] * scale;
-        input[t][2] = f.ch[2] * scale;
-        input[t][3] = f.ch[3] * scale;
-      }
+      RowsToInput(chunk_position, len);
     }
     return clipped;
+  }
+
+  // input_[t] = rows[t] 2^F for t in [begin, begin + len).
+  void RowsToInput(uint32_t begin, uint32_t len) {
+    const int32_t scale = int32_t{1} << input_shift_;
+    for (uint32_t t = begin; t < begin + len; ++t) {
+      for (size_t c = 0; c < kChannels; ++c) input_[t][c] = scratch_rows_[c][t] * scale;
+    }
   }
 
   int32_t Clamp(int32_t v) const { return v < clip_low_ ? clip_low_ : (v > clip_high_ ? clip_high_ : v); }
@@ -258,30 +315,18 @@ class BasicGoertzelBank : public ChunkedWindowBank<BasicGoertzelBank<ResonatorKe
   void CloseChunk(uint32_t chunk_start, uint32_t chunk_length) {
     for (uint32_t done = 0; done < chunk_length; done += run_length_) {
       const uint32_t len = chunk_length - done < run_length_ ? chunk_length - done : run_length_;
-      ResonatorKernel::Run(input_ + done, len, coefficient_, s1_, s2_, num_emitters_ * kChannels);
+      if (rows_only_) {
+        ResonatorKernel::RunRows(&scratch_rows_[0][done], kScratchStride, input_shift_, len, coefficient_, s1_, s2_,
+                                 num_emitters_ * kChannels);
+      } else {
+        ResonatorKernel::Run(input_ + done, len, coefficient_, s1_, s2_, num_emitters_ * kChannels);
+      }
       AddRun(chunk_start + done + len);
     }
   }
 
   void AddRun(uint32_t end) {  // end: the run's last sample + 1, mod 2^32 as the phase
-    auto& sums = Base::window_sums();
-    for (size_t k = 0; k < num_emitters_; ++k) {
-      const nco::CosSin p0 = ChunkPhasorQ30(word_[k] * (end - 1));
-      const nco::CosSin p1 = RotateQ30(p0, step_[k]);
-      const int32_t minus_cos1 = -p1.cos, minus_sin0 = -p0.sin;  // |.| <= 2^30
-      int32_t* s1 = s1_ + k * kChannels;
-      int32_t* s2 = s2_ + k * kChannels;
-      for (size_t c = 0; c < kChannels; ++c) {
-        const int32_t a = s1[c], b = s2[c];
-        // a e^{-j phi0} - b e^{-j phi1}: 32x32 products, sums below 2^62.
-        const int64_t re = int64_t{a} * p0.cos + int64_t{b} * minus_cos1 + (int64_t{1} << 29);
-        const int64_t im = int64_t{a} * minus_sin0 + int64_t{b} * p1.sin + (int64_t{1} << 29);
-        sums[k][c].i += re >> 30;
-        sums[k][c].q += im >> 30;
-        s1[c] = 0;
-        s2[c] = 0;
-      }
-    }
+    ResonatorKernel::AddRuns(end - 1, word_, step_, s1_, s2_, Base::window_sums(), num_emitters_);
   }
 
   static constexpr size_t kScratchStride = kGoertzelChunkFrames;  // even: word-aligned rows
@@ -290,6 +335,7 @@ class BasicGoertzelBank : public ChunkedWindowBank<BasicGoertzelBank<ResonatorKe
   int16_t clip_low_ = -32768;
   int16_t clip_high_ = 32767;
   int input_shift_ = 5;
+  bool rows_only_ = true;  // the open chunk's input is scratch_rows_ alone
   uint32_t run_length_ = kGoertzelChunkFrames;
   uint32_t word_[kMaxEmitters] = {};
   nco::CosSin step_[kMaxEmitters] = {};  // e^{jw}, Q30 from double precision
@@ -297,7 +343,7 @@ class BasicGoertzelBank : public ChunkedWindowBank<BasicGoertzelBank<ResonatorKe
   int32_t s1_[kLanes] = {};  // at rest between chunks
   int32_t s2_[kLanes] = {};
   int32_t input_[kGoertzelChunkFrames][kChannels] = {};
-  alignas(4) int16_t scratch_rows_[kChannels][kScratchStride] = {};
+  alignas(4) int16_t scratch_rows_[kChannels][kScratchStride] = {};  // the chunk's samples, by channel
 };
 
 // The bank with the portable kernel (what the host replay runs unless it

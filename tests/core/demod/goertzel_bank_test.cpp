@@ -4,6 +4,7 @@
 // one, for 16-bit and 12-bit rails), where a wrap would be of order 1.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <random>
@@ -23,6 +24,47 @@ TEST(GoertzelBank, ChunkPhasorIsTheNcoPhasor) {
     const nco::CosSin want = nco::CosSinQ30(phase), got = ChunkPhasorQ30(phase);
     ASSERT_EQ(got.cos, want.cos) << phase;
     ASSERT_EQ(got.sin, want.sin) << phase;
+  }
+}
+
+// AddRuns: each lane's run result s1 conj(P0) - s2 conj(P1) added to the
+// sums, against the exact phasors in double, to within the Q30 phasors'
+// error (CosSinQ30's 4.8e-9 plus roundings: < 16 units per product at
+// |s| < 2^31; a wrong sign or phase is ~2^31 off); the states back to rest.
+TEST(GoertzelBank, AddRunsAddsTheRotatedRun) {
+  std::mt19937 rng(7);
+  constexpr size_t kEmitters = 8, kLanes = kEmitters * kChannels;
+  for (int trial = 0; trial < 200; ++trial) {
+    uint32_t word[kEmitters];
+    nco::CosSin step[kEmitters];
+    int32_t s1[kLanes], s2[kLanes], a[kLanes], b[kLanes];
+    ChannelIq sums[kEmitters][kChannels];
+    for (size_t k = 0; k < kEmitters; ++k) {
+      word[k] = static_cast<uint32_t>(rng());
+      step[k] = nco::PreciseCosSinQ30(word[k]);
+    }
+    for (size_t l = 0; l < kLanes; ++l) {
+      a[l] = s1[l] = static_cast<int32_t>(rng());
+      b[l] = s2[l] = static_cast<int32_t>(rng());
+      sums[l / kChannels][l % kChannels].i = static_cast<int64_t>(rng()) << 8;
+      sums[l / kChannels][l % kChannels].q = -(static_cast<int64_t>(rng()) << 8);
+    }
+    ChannelIq before[kEmitters][kChannels];
+    std::copy(&sums[0][0], &sums[0][0] + kLanes, &before[0][0]);
+    const uint32_t last = static_cast<uint32_t>(rng());
+    PortableResonatorKernel::AddRuns(last, word, step, s1, s2, sums, kEmitters);
+    for (size_t l = 0; l < kLanes; ++l) {
+      const double w = 2 * M_PI * word[l / kChannels] / 4294967296.0;
+      // The run's last sample's phase, mod 2 pi, from the word (as the NCO).
+      const double theta0 = 2 * M_PI * static_cast<uint32_t>(word[l / kChannels] * last) / 4294967296.0;
+      const std::complex<double> want = double(a[l]) * std::polar(1.0, -theta0) - double(b[l]) * std::polar(1.0, -theta0 - w);
+      const ChannelIq& got = sums[l / kChannels][l % kChannels];
+      const ChannelIq& was = before[l / kChannels][l % kChannels];
+      ASSERT_NEAR(double(got.i - was.i), want.real(), 64.0) << trial << " " << l;
+      ASSERT_NEAR(double(got.q - was.q), want.imag(), 64.0) << trial << " " << l;
+      ASSERT_EQ(s1[l], 0);
+      ASSERT_EQ(s2[l], 0);
+    }
   }
 }
 

@@ -209,6 +209,44 @@ TEST(Avx2ResonatorKernel, MatchedWorstCaseAtTheLongestRun) {
   ExpectMatchedWorstCaseAtTheLongestRun<Avx2ResonatorKernel>();
 }
 
+// RunRows (the bank's untapered chunks: the statistics split's int16
+// rows, x 2^F) against Run on the rows widened by hand: the portable and
+// AVX2 kernels, F = 5 and 9 (16-bit and 12-bit rails), every lane count.
+TEST(ResonatorKernel, RunRowsIsRunOnTheWidenedRows) {
+  std::mt19937 rng(14);
+  constexpr size_t kStride = 100;
+  for (int shift : {5, 9}) {
+    const int32_t peak = shift == 5 ? 32767 : 2047;
+    std::uniform_int_distribution<int32_t> sample(-peak - 1, peak);
+    for (uint32_t len : {0u, 1u, 2u, 17u, 63u, 95u, 96u}) {
+      const Case c = RandomCase(rng, len, 0, 0);
+      std::vector<int16_t> rows(kChannels * kStride);
+      for (auto& v : rows) v = static_cast<int16_t>(sample(rng));
+      std::vector<int32_t> widened(std::max<size_t>(len, 1) * kChannels);
+      for (uint32_t t = 0; t < len; ++t)
+        for (size_t ch = 0; ch < kChannels; ++ch) widened[t * kChannels + ch] = rows[ch * kStride + t] * (1 << shift);
+      const auto* input = reinterpret_cast<const int32_t(*)[kChannels]>(widened.data());
+      for (size_t lanes = 1; lanes <= kLanes; ++lanes) {
+        Case want = c, portable = c, avx2 = c;
+        demod::PortableResonatorKernel::Run(input, len, c.coefficient.data(), want.s1.data(), want.s2.data(), lanes);
+        demod::PortableResonatorKernel::RunRows(rows.data(), kStride, shift, len, c.coefficient.data(),
+                                                portable.s1.data(), portable.s2.data(), lanes);
+        for (size_t l = 0; l < lanes; ++l) {
+          ASSERT_EQ(portable.s1[l], want.s1[l]) << shift << " " << len << " " << lanes << " " << l;
+          ASSERT_EQ(portable.s2[l], want.s2[l]) << shift << " " << len << " " << lanes << " " << l;
+        }
+        if (!CpuHasAvx2()) continue;
+        Avx2ResonatorKernel::RunRows(rows.data(), kStride, shift, len, c.coefficient.data(), avx2.s1.data(),
+                                     avx2.s2.data(), lanes);
+        for (size_t l = 0; l < lanes; ++l) {
+          ASSERT_EQ(avx2.s1[l], want.s1[l]) << shift << " " << len << " " << lanes << " " << l;
+          ASSERT_EQ(avx2.s2[l], want.s2[l]) << shift << " " << len << " " << lanes << " " << l;
+        }
+      }
+    }
+  }
+}
+
 // The coefficient is 2 cos(w) to 2^-33, never beyond +-2.
 TEST(ResonatorCoefficient, WithinHalfAQ32StepOfTwoCos) {
   std::mt19937 rng(13);
