@@ -311,6 +311,9 @@ vlp_add_runs:
   stmdb sp!, {r1, r2, r3, r4, r12, lr}
   add r0, sp, #24
   ldm r0, {r1, r2, r3}
+  @ one lane per pass (the emitter's 4 channels): the run rotated into its
+  @ I and Q sums, then its two states back to rest
+  .rept 4
   ldr r4, [r1]
   ldr r7, [r2]
   mov.w r9, #0x20000000
@@ -336,81 +339,7 @@ vlp_add_runs:
   movs r4, #0
   str r4, [r1], #4
   str r4, [r2], #4
-  ldr r4, [r1]
-  ldr r7, [r2]
-  mov.w r9, #0x20000000
-  mov.w r10, #0
-  smlal r9, r10, r4, r8
-  smlal r9, r10, r7, r5
-  lsrs r9, r9, #30
-  orr.w r9, r9, r10, lsl #2
-  ldrd r12, lr, [r3]
-  adds.w r12, r12, r9
-  adc.w lr, lr, r10, asr #30
-  strd r12, lr, [r3], #8
-  mov.w r9, #0x20000000
-  mov.w r10, #0
-  smlal r9, r10, r4, r11
-  smlal r9, r10, r7, r6
-  lsrs r9, r9, #30
-  orr.w r9, r9, r10, lsl #2
-  ldrd r12, lr, [r3]
-  adds.w r12, r12, r9
-  adc.w lr, lr, r10, asr #30
-  strd r12, lr, [r3], #8
-  movs r4, #0
-  str r4, [r1], #4
-  str r4, [r2], #4
-  ldr r4, [r1]
-  ldr r7, [r2]
-  mov.w r9, #0x20000000
-  mov.w r10, #0
-  smlal r9, r10, r4, r8
-  smlal r9, r10, r7, r5
-  lsrs r9, r9, #30
-  orr.w r9, r9, r10, lsl #2
-  ldrd r12, lr, [r3]
-  adds.w r12, r12, r9
-  adc.w lr, lr, r10, asr #30
-  strd r12, lr, [r3], #8
-  mov.w r9, #0x20000000
-  mov.w r10, #0
-  smlal r9, r10, r4, r11
-  smlal r9, r10, r7, r6
-  lsrs r9, r9, #30
-  orr.w r9, r9, r10, lsl #2
-  ldrd r12, lr, [r3]
-  adds.w r12, r12, r9
-  adc.w lr, lr, r10, asr #30
-  strd r12, lr, [r3], #8
-  movs r4, #0
-  str r4, [r1], #4
-  str r4, [r2], #4
-  ldr r4, [r1]
-  ldr r7, [r2]
-  mov.w r9, #0x20000000
-  mov.w r10, #0
-  smlal r9, r10, r4, r8
-  smlal r9, r10, r7, r5
-  lsrs r9, r9, #30
-  orr.w r9, r9, r10, lsl #2
-  ldrd r12, lr, [r3]
-  adds.w r12, r12, r9
-  adc.w lr, lr, r10, asr #30
-  strd r12, lr, [r3], #8
-  mov.w r9, #0x20000000
-  mov.w r10, #0
-  smlal r9, r10, r4, r11
-  smlal r9, r10, r7, r6
-  lsrs r9, r9, #30
-  orr.w r9, r9, r10, lsl #2
-  ldrd r12, lr, [r3]
-  adds.w r12, r12, r9
-  adc.w lr, lr, r10, asr #30
-  strd r12, lr, [r3], #8
-  movs r4, #0
-  str r4, [r1], #4
-  str r4, [r2], #4
+  .endr
   stm r0, {r1, r2, r3}
   ldmia sp!, {r1, r2, r3, r4, r12, lr}
   subs r1, #1

@@ -1,56 +1,10 @@
-// vlp_smlald_mix_paired(x, ref, quads, sums): sums[0] = sum x*cos,
-// sums[1] = sum x*sin over 4*quads samples, quads >= 1; x and ref
-// word-aligned, ref a PairedReferenceTable from an even position. Every
-// general register but sp/pc is in use (r3 is saved for the result pointer).
-asm(R"(
-  .syntax unified
-  .thumb
-  .section .text.vlp_smlald_mix_paired,"ax",%progbits
-  .global vlp_smlald_mix_paired
-  .type vlp_smlald_mix_paired, %function
-  .thumb_func
-vlp_smlald_mix_paired:
-  push {r3-r11, lr}
-  movs r4, #0
-  movs r5, #0
-  movs r6, #0
-  movs r7, #0
-  and r3, r2, #3
-  lsrs r2, r2, #2
-  beq 2f
-1:
-  .rept 4
-  ldm r0!, {r8, r9}
-  ldm r1!, {r10, r11, r12, lr}
-  smlald r4, r5, r8, r10
-  smlald r6, r7, r8, r11
-  smlald r4, r5, r9, r12
-  smlald r6, r7, r9, lr
-  .endr
-  subs r2, r2, #1
-  bne 1b
-2:
-  cbz r3, 4f
-3:
-  ldm r0!, {r8, r9}
-  ldm r1!, {r10, r11, r12, lr}
-  smlald r4, r5, r8, r10
-  smlald r6, r7, r8, r11
-  smlald r4, r5, r9, r12
-  smlald r6, r7, r9, lr
-  subs r3, r3, #1
-  bne 3b
-4:
-  ldr r3, [sp]
-  strd r4, r5, [r3]
-  strd r6, r7, [r3, #8]
-  pop {r3-r11, pc}
-  .size vlp_smlald_mix_paired, .-vlp_smlald_mix_paired
-)");
-
+// SmlaldMixKernel's loop (smlald_mix_kernel.h).
+//
 // vlp_smlald_mix_emitters(x, ref, quads, emitters; stack: reference_bytes,
-// partial, partial_bytes): the loop above once per emitter, its sums added
-// to that emitter's partial {int64 cos, int64 sin}. r0-r3 are kept on the
+// partial, partial_bytes): per emitter, sum x*cos and sum x*sin over 4*quads
+// samples (16 per pass of the main loop: per 4 samples an LDM of x, an LDM of
+// {cos, cos, sin, sin} pairs and four SMLALDs), added to that emitter's
+// partial {int64 cos, int64 sin}. r0-r3 are kept on the
 // stack ([sp] x, [sp+4] this emitter's table, [sp+8] quads, [sp+12]
 // emitters left); the stack arguments are at [sp+52..60], and the partial
 // pointer slot is advanced in place (the callee's to use).

@@ -17,9 +17,9 @@
 #include "vlp/demod/mix_kernel.h"
 
 extern "C" {
-void vlp_smlald_mix_paired(const int16_t* x, const int16_t* paired_reference, uint32_t quads, int64_t sums[2]);
-// For k < emitters: partial(k) += the same sums with the table at
-// paired_reference + k * reference_bytes, partial(k) at partial + k * partial_bytes.
+// For k < emitters: partial(k) += {sum x*cos, sum x*sin} over 4*quads samples
+// (quads >= 1) with the table at paired_reference + k * reference_bytes,
+// partial(k) at partial + k * partial_bytes; x and the tables word-aligned.
 void vlp_smlald_mix_emitters(const int16_t* x, const int16_t* paired_reference, uint32_t quads, uint32_t emitters,
                              uint32_t reference_bytes, vlp::demod::DotPair* partial, uint32_t partial_bytes);
 }
@@ -52,25 +52,11 @@ struct SmlaldMixKernel {
     if (n % 4 != 0) AddEach(x + 4 * quads, refs, emitters, position + 4 * quads, n % 4, partial, stride);
   }
 
+  // One emitter: the same loop.
   template <uint32_t kFrames>
   static demod::DotPair Mix(const int16_t* x, const Reference<kFrames>& ref, uint32_t position, size_t n) {
     demod::DotPair d;
-    if ((position & 1u) != 0 && n > 0) {
-      d = demod::MixWithTable(x, ref, position, 1);
-      ++x;
-      ++position;
-      --n;
-    }
-    const uint32_t quads = static_cast<uint32_t>(n / 4);
-    if (quads > 0) {
-      int64_t sums[2];
-      vlp_smlald_mix_paired(x, &ref.v[Reference<kFrames>::CosIndex(position)], quads, sums);
-      d.with_cos += sums[0];
-      d.with_sin += sums[1];
-    }
-    const demod::DotPair tail = demod::MixWithTable(x + 4 * quads, ref, position + 4 * quads, n % 4);
-    d.with_cos += tail.with_cos;
-    d.with_sin += tail.with_sin;
+    MixEmitters(x, &ref, 1, position, n, &d, 1);
     return d;
   }
 

@@ -1,54 +1,18 @@
-// The two passes of SplitChannelStats (split_channel_stats.h). Offsets
-// assume rows of 1024 int16 (2048 bytes): rows 0/1 from r2, rows 2/3 from r3;
-// the _strided split takes the row stride as a parameter instead.
+// The two passes of SplitChannelStats (split_channel_stats.h): rows 0/1
+// from r2, rows 2/3 from r3 = r2 + 2 strides.
 asm(R"(
   .syntax unified
   .thumb
 
 @ uint32_t vlp_split_frame_pairs(frames r0, pairs r1, channel0 r2, rails r3)
 @ r4-r7 two frames, r8 scratch, r9 counts + 1, r10 low + 1, r11 span,
-@ r12 0x00010001, lr counts (16-bit lanes, < 2^13 for 1024 frames).
+@ r12 the row stride in bytes (rows 1/3 by register offset), lr counts
+@ (16-bit lanes, < 2^13 for 1024 frames).
   .section .text.vlp_split_frame_pairs,"ax",%progbits
   .global vlp_split_frame_pairs
   .type vlp_split_frame_pairs, %function
   .thumb_func
 vlp_split_frame_pairs:
-  push {r4-r11, lr}
-  ldrd r10, r11, [r3]
-  mov.w r12, #0x00010001
-  movs lr, #0
-  add.w r3, r2, #4096
-1:
-  ldm r0!, {r4, r5, r6, r7}
-  .irp w, r4, r5, r6, r7
-  add r9, lr, r12
-  usub16 r8, \w, r10
-  usub16 r8, r8, r11
-  sel lr, r9, lr
-  .endr
-  pkhbt r8, r4, r6, lsl #16
-  pkhtb r6, r6, r4, asr #16
-  pkhbt r4, r5, r7, lsl #16
-  pkhtb r7, r7, r5, asr #16
-  str r6, [r2, #2048]
-  str r8, [r2], #4
-  str r7, [r3, #2048]
-  str r4, [r3], #4
-  subs r1, r1, #1
-  bne 1b
-  uxth r0, lr
-  add.w r0, r0, lr, lsr #16
-  pop {r4-r11, pc}
-  .size vlp_split_frame_pairs, .-vlp_split_frame_pairs
-
-@ uint32_t vlp_split_frame_pairs_strided(frames r0, pairs r1, channel0 r2, rails r3)
-@ The same with rows rails[2] bytes apart (a multiple of 4): r12 the stride,
-@ counts + 1 by an immediate, rows 1/3 by register offset.
-  .section .text.vlp_split_frame_pairs_strided,"ax",%progbits
-  .global vlp_split_frame_pairs_strided
-  .type vlp_split_frame_pairs_strided, %function
-  .thumb_func
-vlp_split_frame_pairs_strided:
   push {r4-r11, lr}
   ldrd r10, r11, [r3]
   ldr r12, [r3, #8]
@@ -75,7 +39,7 @@ vlp_split_frame_pairs_strided:
   uxth r0, lr
   add.w r0, r0, lr, lsr #16
   pop {r4-r11, pc}
-  .size vlp_split_frame_pairs_strided, .-vlp_split_frame_pairs_strided
+  .size vlp_split_frame_pairs, .-vlp_split_frame_pairs
 
 @ void vlp_row_moments(row r0, octets r1, stats r2 {int64 sum; uint64 sum_sq})
   .section .text.vlp_row_moments,"ax",%progbits

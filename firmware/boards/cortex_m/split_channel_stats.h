@@ -10,30 +10,25 @@
 //           SMLAD x*1 (sum, 32-bit: a 1024-sample row is below 2^26):
 //           11 per 8 samples.
 // The counts are integers, so they equal the portable kernel's (fw-qemu
-// compares every frame with the host replay). Rows of the IQ bank's stride
-// (kIqChunkFrames) use fixed offsets; other even strides below 2048 (the
-// Goertzel bank's scratch rows) the _strided split, the same instructions;
-// odd strides, and Accumulate for tapered IQ segments, the portable kernel.
+// compares every frame with the host replay). Rows of any even stride (the
+// IQ bank's chunk rows, the Goertzel bank's) take the assembly; odd strides
+// and Accumulate (frames without rows) the portable kernel.
 #pragma once
 
 #include <stddef.h>
 #include <stdint.h>
 
 #include "vlp/demod/channel_stats.h"
-#include "vlp/demod/iq_demodulator_bank.h"
 #include "vlp/demod/window_result.h"
 #include "vlp/ring/adc_frame.h"
 
 extern "C" {
-// Splits 2*pairs frames into rows channel0 + c * kIqChunkFrames (channel0
-// word-aligned); returns the channel-samples outside (rails[0], +rails[1])
-// in 16-bit lanes: rails[0] = (low + 1) in both halves, rails[1] = the span
-// high - low - 1 in both halves.
+// Splits 2*pairs frames into rows channel0 + c * stride (channel0
+// word-aligned, stride = rails[2] bytes, a multiple of 4); returns the
+// channel-samples outside (rails[0], +rails[1]) in 16-bit lanes: rails[0] =
+// (low + 1) in both halves, rails[1] = the span high - low - 1 in both halves.
 uint32_t vlp_split_frame_pairs(const vlp::AdcFrame* frames, uint32_t pairs, int16_t* channel0,
-                               const uint32_t rails[2]);
-// The same for rows rails[2] bytes apart (a multiple of 4, below 2^12).
-uint32_t vlp_split_frame_pairs_strided(const vlp::AdcFrame* frames, uint32_t pairs, int16_t* channel0,
-                                       const uint32_t rails[3]);
+                               const uint32_t rails[3]);
 // stats->sum += sum x, stats->sum_sq += sum x^2 over 8*octets samples of a
 // word-aligned row, octets >= 1.
 void vlp_row_moments(const int16_t* row, uint32_t octets, vlp::demod::ChannelStats* stats);
@@ -42,8 +37,6 @@ void vlp_row_moments(const int16_t* row, uint32_t octets, vlp::demod::ChannelSta
 namespace vlp::firmware {
 
 struct SplitChannelStats {
-  static constexpr size_t kRowStride = demod::kIqChunkFrames;  // the assembly's offsets
-
   static uint32_t Accumulate(const AdcFrame* frames, size_t n, int16_t clip_low, int16_t clip_high,
                              demod::ChannelStats stats[kChannels]) {
     return demod::AccumulateChannelStats(frames, n, clip_low, clip_high, stats);
@@ -52,7 +45,7 @@ struct SplitChannelStats {
   static uint32_t SplitAndAccumulate(const AdcFrame* frames, size_t n, int16_t* channel0, size_t stride,
                                      int16_t clip_low, int16_t clip_high, demod::ChannelStats stats[kChannels]) {
     using demod::PortableChannelStats;
-    if (stride % 2 != 0 || stride >= 2048)
+    if (stride % 2 != 0)
       return PortableChannelStats::SplitAndAccumulate(frames, n, channel0, stride, clip_low, clip_high, stats);
     uint32_t clipped = 0;
     if ((reinterpret_cast<uintptr_t>(channel0) & 3u) != 0 && n > 0) {
@@ -66,8 +59,7 @@ struct SplitChannelStats {
       const uint32_t rails[3] = {Both(static_cast<uint32_t>(clip_low + 1)),
                                  Both(static_cast<uint32_t>(clip_high - clip_low - 1)),
                                  static_cast<uint32_t>(stride * sizeof(int16_t))};
-      clipped += stride == kRowStride ? vlp_split_frame_pairs(frames, pairs, channel0, rails)
-                                      : vlp_split_frame_pairs_strided(frames, pairs, channel0, rails);
+      clipped += vlp_split_frame_pairs(frames, pairs, channel0, rails);
       const uint32_t samples = 2 * pairs, octets = samples / 8;
       for (size_t c = 0; c < kChannels; ++c) {
         const int16_t* row = channel0 + c * stride;
