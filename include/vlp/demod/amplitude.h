@@ -9,15 +9,19 @@
 
 namespace vlp::demod {
 
-// floor(|Z|) to 2^-31 relative: both parts are shifted below 2^31 so that
-// their squares add in 64 bits; the shift is returned in *shift
-// (|Z| ~ result << shift).
-inline uint32_t MagnitudeShifted(const ChannelIq& z, int* shift) {
+// |Z|^2 with both parts shifted below 2^31 so that their squares add in 64
+// bits; the shift is returned in *shift (|Z|^2 ~ result << 2 shift).
+inline uint64_t SquaredMagnitudeShifted(const ChannelIq& z, int* shift) {
   const uint64_t ai = fixed::Abs64(z.i), aq = fixed::Abs64(z.q);
   const int s = fixed::NormalizingShift(ai > aq ? ai : aq, 31);
   const uint64_t i = ai >> s, q = aq >> s;
   *shift = s;
-  return fixed::Isqrt64(i * i + q * q);
+  return i * i + q * q;
+}
+
+// floor(|Z|) to 2^-31 relative (|Z| ~ result << *shift).
+inline uint32_t MagnitudeShifted(const ChannelIq& z, int* shift) {
+  return fixed::Isqrt64(SquaredMagnitudeShifted(z, shift));
 }
 
 // The factor from |Z| to the peak amplitude in LSB, Q8: 2 * 256 / (W scale),

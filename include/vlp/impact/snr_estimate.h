@@ -12,9 +12,9 @@
 
 #include <stdint.h>
 
+#include "vlp/demod/amplitude.h"
 #include "vlp/demod/window_result.h"
 #include "vlp/fixed/deterministic_log.h"
-#include "vlp/fixed/fixed_math.h"
 #include "vlp/ring/adc_frame.h"
 
 namespace vlp::impact {
@@ -22,15 +22,14 @@ namespace vlp::impact {
 inline constexpr int16_t kSnrFloorCb = -9999;
 inline constexpr int16_t kSnrCeilingCb = 20000;
 
-// |Z|^2 of a channel's sum in double: the parts shifted below 2^31 so that
-// their squares add exactly in 64 bits, one conversion, the shift put back
-// (2^-30 relative, far below the estimator's own error).
+// |Z|^2 of a channel's sum in double: one conversion of the shifted
+// squares, the shift put back exactly (2^-30 relative, far below the
+// estimator's own error).
 inline double SquaredMagnitude(const demod::ChannelIq& z) {
-  const uint64_t ai = fixed::Abs64(z.i), aq = fixed::Abs64(z.q);
-  const int s = fixed::NormalizingShift(ai > aq ? ai : aq, 31);
-  const uint64_t i = ai >> s, q = aq >> s;
+  int s = 0;
+  const uint64_t p = demod::SquaredMagnitudeShifted(z, &s);  // sets s: a statement of its own
   const double scale = static_cast<double>(uint64_t{1} << s);
-  return static_cast<double>(i * i + q * q) * scale * scale;
+  return static_cast<double>(p) * scale * scale;
 }
 
 // Tone power (LSB^2) of an emitter over the four channels: sum A_c^2 / 2
