@@ -19,6 +19,7 @@
 #include "vlp/live/socket_can_source.h"
 #include "vlp/live/stop_signal.h"
 #include "vlp/live/uart_file_source.h"
+#include "vlp/locate/locate_flags.h"
 
 namespace {
 
@@ -26,10 +27,7 @@ struct LiveArgs {
   std::string can, serial, candump_file, uart_file;
   int baud = 921600;
   std::string calib, out;
-  double height_mm = NAN;
-  bool compute_height = false;
-  double yaw_deg = NAN;
-  bool level = false;
+  vlp::locate::LocateFlags flags;
   uint32_t can_base = vlp::protocol::kDefaultCanBase;
   size_t max_windows = 0;
   double duration_s = 0.0;
@@ -40,17 +38,6 @@ std::unique_ptr<vlp::live::FrameSource> OpenSource(const LiveArgs& a) {
   if (!a.serial.empty()) return std::make_unique<vlp::live::SerialSource>(a.serial, a.baud);
   if (!a.candump_file.empty()) return std::make_unique<vlp::live::CandumpFileSource>(a.candump_file);
   return std::make_unique<vlp::live::UartFileSource>(a.uart_file);
-}
-
-// The options of `vlp locate`, mapped the same way (host/locate/command.cpp).
-vlp::locate::LocateOptions LocateOptionsFrom(const LiveArgs& a, const vlp::calib::Calibration& calibration) {
-  vlp::locate::LocateOptions o;
-  o.height_mode = a.compute_height ? vlp::locate::HeightMode::kComputed : vlp::locate::HeightMode::kKnown;
-  o.height_mm = std::isnan(a.height_mm) ? calibration.plane_z_mm : a.height_mm;
-  o.level = a.level;
-  o.yaw_known = !std::isnan(a.yaw_deg);
-  o.yaw_rad = o.yaw_known ? a.yaw_deg / 57.295779513082320876798 : 0.0;
-  return o;
 }
 
 void RunLiveCommand(const LiveArgs& a) {
@@ -64,7 +51,7 @@ void RunLiveCommand(const LiveArgs& a) {
   }
   std::ostream& out = a.out.empty() ? std::cout : file;
   vlp::live::LiveOptions options;
-  options.locate = LocateOptionsFrom(a, calibration);
+  options.locate = vlp::locate::ToLocateOptions(a.flags, calibration);
   options.can_base = a.can_base;
   options.joined_mid_stream = source->joins_mid_stream();
   options.max_windows = a.max_windows;
@@ -103,10 +90,7 @@ const vlp::CommandRegistrar kRegistrar("live", [](CLI::App& app) {
   input->require_option(1);
   sub->add_option("--baud", args->baud, "serial baud rate (default 921600)");
   sub->add_option("--calib", args->calib, "calib.toml written by `vlp calibrate`")->required();
-  auto* height = sub->add_option("--height-mm", args->height_mm, "known lens height z (mm; default plane_z_mm)");
-  sub->add_flag("--compute-height", args->compute_height, "compute the height from 2 emitters")->excludes(height);
-  sub->add_option("--yaw-deg", args->yaw_deg, "known yaw (deg), enables 1-emitter fixes");
-  sub->add_flag("--level", args->level, "with >=3 emitters keep roll = pitch = 0");
+  vlp::locate::AddLocateFlags(sub, &args->flags);
   sub->add_option("--can-base", args->can_base, "CAN ID base (default 0x100)");
   sub->add_option("--max-windows", args->max_windows, "stop after N windows (0: no limit)");
   sub->add_option("--duration", args->duration_s, "stop after S seconds (0: no limit)");

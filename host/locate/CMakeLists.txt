@@ -1,6 +1,6 @@
 # Positioning from impact points (`vlp locate`): closed-form guesses refined
 # with ceres::TinySolver, per-fix residual and covariance.
-add_library(vlp_locate STATIC locate.cpp impacts_file.cpp locate_file.cpp accuracy.cpp)
+add_library(vlp_locate STATIC locate.cpp impacts_file.cpp locate_file.cpp accuracy.cpp locate_flags.cpp)
 target_include_directories(vlp_locate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vlp_locate PUBLIC vlp_geometry vlp_calib vlp_common Ceres::ceres Eigen3::Eigen)
 

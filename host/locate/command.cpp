@@ -9,26 +9,19 @@
 #include "vlp/common/command_registry.h"
 #include "vlp/common/error.h"
 #include "vlp/locate/locate_file.h"
+#include "vlp/locate/locate_flags.h"
 
 namespace {
 
 struct LocateArgs {
   std::string impacts, calib, out;
-  double height_mm = NAN;
-  bool compute_height = false;
-  double yaw_deg = NAN;
-  bool level = false;
+  vlp::locate::LocateFlags flags;
 };
 
 void Run(const LocateArgs& a) {
   const vlp::calib::Calibration calibration = vlp::calib::ReadCalibration(a.calib);
   const auto windows = vlp::locate::GroupByWindow(vlp::locate::ReadImpacts(a.impacts));
-  vlp::locate::LocateOptions options;
-  options.height_mode = a.compute_height ? vlp::locate::HeightMode::kComputed : vlp::locate::HeightMode::kKnown;
-  options.height_mm = std::isnan(a.height_mm) ? calibration.plane_z_mm : a.height_mm;
-  options.level = a.level;
-  options.yaw_known = !std::isnan(a.yaw_deg);
-  options.yaw_rad = options.yaw_known ? a.yaw_deg / 57.295779513082320876798 : 0.0;
+  const vlp::locate::LocateOptions options = vlp::locate::ToLocateOptions(a.flags, calibration);
   std::vector<std::string> notes;
   const auto fixes = vlp::locate::LocateWindows(calibration, windows, options, &notes);
   for (const auto& n : notes) std::fprintf(stderr, "vlp locate: note: %s\n", n.c_str());
@@ -67,11 +60,7 @@ const vlp::CommandRegistrar kRegistrar("locate", [](CLI::App& app) {
       "residual_um,sigma_x_mm,sigma_y_mm,sigma_z_mm,sigma_yaw_deg,status");
   sub->add_option("impacts", args->impacts, "IMPACTS.csv written by `vlp replay`")->required();
   sub->add_option("--calib", args->calib, "calib.toml written by `vlp calibrate`")->required();
-  auto* height = sub->add_option("--height-mm", args->height_mm, "known lens height z (mm)");
-  sub->add_flag("--compute-height", args->compute_height, "compute the height from 2 emitters")->excludes(height);
-  sub->add_option("--yaw-deg", args->yaw_deg, "known yaw (deg), enables 1-emitter fixes");
-  sub->add_flag("--level", args->level,
-                "with >=3 emitters keep roll = pitch = 0 and fit x, y, yaw (+ z with --compute-height)");
+  vlp::locate::AddLocateFlags(sub, &args->flags);
   sub->add_option("--out", args->out, "output CSV (default: stdout)");
   sub->callback([args] { Run(*args); });
 });
