@@ -43,8 +43,4 @@ inline uint32_t AmplitudeQ8(const ChannelIq& z, double factor) {
   return q8 >= 4294967295.0 ? 0xFFFFFFFFu : static_cast<uint32_t>(q8);
 }
 
-inline uint32_t AmplitudeQ8(const ChannelIq& z, uint64_t weight_sum_q15, uint32_t scale) {
-  return AmplitudeQ8(z, AmplitudeQ8Factor(weight_sum_q15, scale));
-}
-
 }  // namespace vlp::demod
