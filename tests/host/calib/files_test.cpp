@@ -6,11 +6,12 @@
 #include "vlp/calib/observations_file.h"
 #include "vlp/calib/site_file.h"
 #include "vlp/common/error.h"
+#include "support/temp_path.h"
 
 namespace vlp::calib {
 namespace {
 
-std::string Temp(const std::string& name) { return ::testing::TempDir() + "/calib_files_test_" + name; }
+std::string Temp(const std::string& name) { return test_support::TempPath(name); }
 void Write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
 const char* kSite =

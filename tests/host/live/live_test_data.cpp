@@ -1,7 +1,5 @@
 #include "live_test_data.h"
 
-#include <unistd.h>
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,6 +11,7 @@
 #include "vlp/locate/impacts_file.h"
 #include "vlp/locate/locate_file.h"
 #include "vlp/protocol/uart_link.h"
+#include "support/temp_path.h"
 
 namespace vlp::live::testing {
 
@@ -117,7 +116,7 @@ std::string CandumpLog(const protocol::StreamConfig& config, const std::vector<p
 
 // Per process: ctest runs the cases of these executables side by side.
 std::string TempPath(const std::string& name) {
-  return ::testing::TempDir() + "/live_test_" + std::to_string(::getpid()) + "_" + name;
+  return test_support::TempPath(name);
 }
 
 std::string WriteTemp(const std::string& name, const std::string& content) {

@@ -8,12 +8,13 @@
 #include <string>
 
 #include "vlp/common/error.h"
+#include "support/temp_path.h"
 
 namespace vlp::locate {
 namespace {
 
 std::string Write(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
+  const std::string path = test_support::TempPath(name);
   std::ofstream(path) << text;
   return path;
 }

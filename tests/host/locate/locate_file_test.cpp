@@ -7,12 +7,13 @@
 #include <sstream>
 
 #include "vlp/common/error.h"
+#include "support/temp_path.h"
 
 namespace vlp::locate {
 namespace {
 
 std::string TempPath(const std::string& name) {
-  return ::testing::TempDir() + "/locate_file_test_" + name;
+  return test_support::TempPath(name);
 }
 
 void WriteText(const std::string& path, const std::string& text) {

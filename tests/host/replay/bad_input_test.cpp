@@ -9,6 +9,7 @@
 #include "vlp/capture/wav_writer.h"
 #include "vlp/common/error.h"
 #include "vlp/replay/replay.h"
+#include "support/temp_path.h"
 
 namespace vlp::replay {
 namespace {
@@ -16,7 +17,7 @@ namespace {
 class ReplayBadInput : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = ::testing::TempDir() + "replay_bad_" + std::to_string(::getpid()) + "/";
+    dir_ = test_support::TempPath("replay_bad/");
     std::filesystem::create_directories(dir_);
     wav_ = dir_ + "c.wav";
     std::vector<int16_t> s(4 * 5000);

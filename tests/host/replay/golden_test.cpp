@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "vlp/replay/replay.h"
+#include "support/temp_path.h"
 
 namespace vlp::replay {
 namespace {
@@ -36,7 +37,7 @@ std::string ConfigWithMethod(const std::string& method) {
   s << in.rdbuf();
   std::string text = s.str();
   text.replace(text.find("method = \"iq\""), 13, "method = \"" + method + "\"");
-  const std::string path = ::testing::TempDir() + "golden_" + method + ".toml";
+  const std::string path = test_support::TempPath("golden_" + method + ".toml");
   std::ofstream(path) << text;
   return path;
 }

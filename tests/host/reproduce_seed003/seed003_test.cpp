@@ -8,6 +8,7 @@
 #include "reproduction.h"
 #include "scenario.h"
 #include "vlp/calib/weak_calibration.h"
+#include "support/temp_path.h"
 
 namespace vlp::seed003 {
 namespace {
@@ -63,7 +64,7 @@ TEST(Seed003, SmokeRunWritesTablesWithTheReferenceLayouts) {
   o.runs = 1;
   o.starts = 1;
   o.timing_repeats = 1;
-  o.out_dir = ::testing::TempDir() + "/seed003_smoke";
+  o.out_dir = test_support::TempPath("seed003_smoke");
   const char* shared = std::getenv("VLP_SHARED_DIR");
   o.reference_dir = std::string(shared ? shared : "/nonexistent") + "/reference";
   RunReproduction(o);

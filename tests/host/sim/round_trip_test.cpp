@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 #include <vector>
+#include "support/temp_path.h"
 
 namespace {
 
@@ -36,7 +37,7 @@ std::vector<std::map<std::string, std::string>> ReadCsv(const std::string& path)
 }
 
 TEST(SimulateReplayTest, ReplayRecoversTheTruth) {
-  const std::string dir = ::testing::TempDir() + "vlp_round_trip";
+  const std::string dir = vlp::test_support::TempPath("vlp_round_trip");
   const std::string scenario = dir + ".toml";
   std::ofstream(scenario) << R"(
 sample_rate_hz = 1000000

@@ -8,12 +8,13 @@
 
 #include "vlp/common/error.h"
 #include "vlp/sim/simulator.h"
+#include "support/temp_path.h"
 
 namespace vlp::sim {
 namespace {
 
 std::string WriteTemp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
+  const std::string path = test_support::TempPath(name);
   std::ofstream(path) << text;
   return path;
 }
@@ -55,7 +56,7 @@ TEST(ScenarioTest, UnknownKeyIsAnErrorNamingFileAndKey) {
   }
   EXPECT_THROW(LoadScenario(WriteTemp("missing.toml", "window_samples = 10\n")), vlp::Error);
   EXPECT_THROW(LoadScenario(WriteTemp("syntax.toml", "sample_rate_hz = = 3\n")), vlp::Error);
-  EXPECT_THROW(LoadScenario(::testing::TempDir() + "does-not-exist.toml"), vlp::Error);
+  EXPECT_THROW(LoadScenario(test_support::TempPath("does-not-exist.toml")), vlp::Error);
 }
 
 TEST(ScenarioTest, LinePathIsSampledAtWindowCentres) {
