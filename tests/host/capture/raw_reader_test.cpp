@@ -1,13 +1,12 @@
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "vlp/capture/open_capture.h"
 #include "vlp/capture/raw_reader.h"
 #include "vlp/common/error.h"
+#include "support/temp_path.h"
 #include "wav_bytes.h"
 
 namespace vlp::capture {
@@ -15,15 +14,8 @@ namespace {
 
 class RawFiles : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() / ("vlp_raw_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
   std::string Write(const std::string& name, const std::string& bytes) {
-    const std::string p = (dir_ / name).string();
-    std::ofstream(p, std::ios::binary) << bytes;
-    return p;
+    return test_support::WriteTempFile(name, bytes);
   }
   std::string ErrorOf(const std::string& path, std::optional<double> rate) {
     try {
@@ -33,7 +25,6 @@ class RawFiles : public ::testing::Test {
     }
     return "";
   }
-  std::filesystem::path dir_;
 };
 
 std::string Frames(int n) {
@@ -79,7 +70,7 @@ TEST_F(RawFiles, BadInputs) {
   EXPECT_NE(ErrorOf(q, std::nullopt).find("missing key 'sample_rate_hz'"), std::string::npos);
   Write("s.raw.toml", "sample_rate_hz = [\n");
   EXPECT_NE(ErrorOf(q, std::nullopt).find("TOML error"), std::string::npos);
-  EXPECT_NE(ErrorOf((dir_ / "none.wav").string(), std::nullopt).find("no such file"), std::string::npos);
+  EXPECT_NE(ErrorOf(test_support::TempPath("none.wav"), std::nullopt).find("no such file"), std::string::npos);
   const std::string x = Write("x.flac", "x");
   EXPECT_NE(ErrorOf(x, std::nullopt).find("unknown capture type"), std::string::npos);
 }

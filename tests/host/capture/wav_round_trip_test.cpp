@@ -11,15 +11,13 @@
 #include "vlp/capture/wav_reader.h"
 #include "vlp/capture/wav_writer.h"
 #include "vlp/common/error.h"
+#include "support/temp_path.h"
 #include "wav_bytes.h"
 
 namespace vlp::capture {
 namespace {
 
-std::string TempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() /
-          (std::to_string(::getpid()) + "_" + name)).string();
-}
+using test_support::TempPath;
 
 TEST(WavRoundTrip, WriterOutputReadsBackBitExact) {
   const std::string path = TempPath("round_trip.wav");

@@ -114,24 +114,13 @@ std::string CandumpLog(const protocol::StreamConfig& config, const std::vector<p
   return log;
 }
 
-// Per process: ctest runs the cases of these executables side by side.
-std::string TempPath(const std::string& name) {
-  return test_support::TempPath(name);
-}
-
-std::string WriteTemp(const std::string& name, const std::string& content) {
-  const std::string path = TempPath(name);
-  std::ofstream(path, std::ios::binary) << content;
-  return path;
-}
-
 std::string DecodeThenLocate(const std::string& stream_path, bool candump, const calib::Calibration& site,
                              const locate::LocateOptions& options) {
   std::ifstream in(stream_path, std::ios::binary);
   std::ostringstream csv, warn;
   if (candump) decode::DecodeCandumpLog(in, stream_path, csv, warn);
   else decode::DecodeUartStream(in, stream_path, csv, warn);
-  const std::string csv_path = WriteTemp("decoded.csv", csv.str());
+  const std::string csv_path = test_support::WriteTempFile("decoded.csv", csv.str());
   std::vector<std::string> notes;
   const auto fixes = locate::LocateWindows(site, locate::GroupByWindow(locate::ReadImpacts(csv_path)), options, &notes);
   std::ostringstream out;

@@ -12,6 +12,7 @@
 #include "vlp/locate/locate.h"
 #include "vlp/protocol/can_mapping.h"
 #include "vlp/protocol/messages.h"
+#include "support/temp_path.h"
 
 namespace vlp::live::testing {
 
@@ -31,9 +32,11 @@ std::string CandumpLine(const protocol::CanFrame& frame);
 std::string CandumpLog(const protocol::StreamConfig& config, const std::vector<protocol::WindowReport>& windows,
                        bool fd);
 
-// A file name of this process under the test temp dir.
-std::string TempPath(const std::string& name);
-std::string WriteTemp(const std::string& name, const std::string& content);
+// Scratch files private to this test process.
+using test_support::TempPath;
+inline std::string WriteTemp(const std::string& name, const std::string& content) {
+  return test_support::WriteTempFile(name, content);
+}
 
 // `vlp decode` (or `vlp decode --candump`) of the file, then `vlp locate`'s
 // library calls on that CSV: the fixes CSV text.

@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <string>
 
 #include "vlp/common/error.h"
@@ -14,9 +13,7 @@ namespace vlp::locate {
 namespace {
 
 std::string Write(const std::string& name, const std::string& text) {
-  const std::string path = test_support::TempPath(name);
-  std::ofstream(path) << text;
-  return path;
+  return test_support::WriteTempFile(name, text);
 }
 
 // Two positions (windows 0-1 and 2-3), truth rows per window and emitter.

@@ -12,9 +12,7 @@
 namespace vlp::locate {
 namespace {
 
-std::string TempPath(const std::string& name) {
-  return test_support::TempPath(name);
-}
+using test_support::TempPath;
 
 void WriteText(const std::string& path, const std::string& text) {
   std::ofstream(path) << text;

@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 
 #include "vlp/common/error.h"
 #include "vlp/sim/simulator.h"
@@ -14,9 +13,7 @@ namespace vlp::sim {
 namespace {
 
 std::string WriteTemp(const std::string& name, const std::string& text) {
-  const std::string path = test_support::TempPath(name);
-  std::ofstream(path) << text;
-  return path;
+  return test_support::WriteTempFile(name, text);
 }
 
 const char* kMinimal = R"(
