@@ -82,29 +82,21 @@ extern "C" void vlp_add_runs(const RunRotationArgs* args);
 struct SmlalResonatorKernel {
   static constexpr uint32_t kMaxRun = demod::kGoertzelChunkFrames;  // the unrolled steps
 
+  // lanes = emitters x 4 (the bank's): the groups are the same for every
+  // channel, since a lane's coefficient is its emitter's.
   static void Run(const int32_t (*input)[kChannels], uint32_t len, const int32_t* coefficient,
                   int32_t* s1_state, int32_t* s2_state, size_t lanes) {
+    static constexpr GroupFunction<ResonatorGroupArgs> kOfSize[3] = {vlp_resonate_lanes1, vlp_resonate_lanes2,
+                                                                    vlp_resonate_lanes3};
+    GroupPlan<ResonatorGroupArgs> plan;
+    plan.Make(coefficient, lanes / kChannels, kOfSize, vlp_resonate_lanes4_n2);
     while (len > 0) {
       const uint32_t here = len < kMaxRun ? len : kMaxRun;
-      for (size_t c = 0; c < kChannels && c < lanes; ++c) {
-        const size_t count = (lanes - c + kChannels - 1) / kChannels;  // lanes c, c + 4, ...
-        for (size_t i = 0; i < count;) {
-          const size_t l = c + kChannels * i;
+      for (size_t c = 0; c < kChannels; ++c) {
+        for (size_t g = 0; g < plan.count; ++g) {
+          const size_t l = c + kChannels * plan.first[g];
           const ResonatorGroupArgs group{&input[0][c], here, coefficient + 2 * l, s1_state + l, s2_state + l};
-          if (count - i >= 4 && AllIntegersTwo(coefficient + 2 * l)) {
-            vlp_resonate_lanes4_n2(&group);
-            i += 4;
-            continue;
-          }
-          const size_t n = count - i >= 3 ? 3 : count - i;
-          if (n == 3) {
-            vlp_resonate_lanes3(&group);
-          } else if (n == 2) {
-            vlp_resonate_lanes2(&group);
-          } else {
-            vlp_resonate_lanes1(&group);
-          }
-          i += n;
+          plan.function[g](&group);
         }
       }
       input += here;
@@ -121,40 +113,63 @@ struct SmlalResonatorKernel {
     vlp_add_runs(&args);
   }
 
-  // Lanes l, l + 4, l + 8, l + 12 (coefficient pairs 8 entries apart) all
-  // of integer part 2: the four-lane kernels.
+  template <class Args>
+  using GroupFunction = void (*)(const Args*);
+
+  // One channel's lanes cut into the groups the kernels take: four lanes
+  // where four emitters in a row all have integer part 2, else up to three.
+  template <class Args>
+  struct GroupPlan {
+    GroupFunction<Args> function[demod::kMaxEmitters];
+    uint32_t first[demod::kMaxEmitters];  // the group's first emitter
+    size_t count = 0;
+
+    void Make(const int32_t* coefficient, size_t emitters, const GroupFunction<Args> (&of_size)[3],
+              GroupFunction<Args> four_of_n2) {
+      for (size_t k = 0; k < emitters;) {
+        first[count] = static_cast<uint32_t>(k);
+        if (emitters - k >= 4 && AllIntegersTwo(coefficient + 2 * kChannels * k)) {
+          function[count++] = four_of_n2;
+          k += 4;
+          continue;
+        }
+        const size_t n = emitters - k >= 3 ? 3 : emitters - k;
+        function[count++] = of_size[n - 1];
+        k += n;
+      }
+    }
+  };
+
+  // Emitters k .. k + 3 (coefficient pairs 8 entries apart) all of integer
+  // part 2: the four-lane kernels.
   static bool AllIntegersTwo(const int32_t* coefficient) {
     return coefficient[0] == 2 && coefficient[8] == 2 && coefficient[16] == 2 && coefficient[24] == 2;
   }
 
   static constexpr bool RunsRows(int shift) { return shift == 5 || shift == 9; }
 
-  // demod::PortableResonatorKernel::RunRows for RunsRows(shift).
+  // demod::PortableResonatorKernel::RunRows for RunsRows(shift); lanes as
+  // for Run.
   static void RunRows(const int16_t* channel0, size_t stride, int shift, uint32_t len, const int32_t* coefficient,
                       int32_t* s1_state, int32_t* s2_state, size_t lanes) {
-    using Group = void (*)(const ResonatorRowGroupArgs*);
-    static constexpr Group kShift5[3] = {vlp_resonate_rows1_shift5, vlp_resonate_rows2_shift5,
-                                         vlp_resonate_rows3_shift5};
-    static constexpr Group kShift9[3] = {vlp_resonate_rows1_shift9, vlp_resonate_rows2_shift9,
-                                         vlp_resonate_rows3_shift9};
-    const Group* group_of_size = shift == 5 ? kShift5 : kShift9;
-    const Group four_of_n2 = shift == 5 ? vlp_resonate_rows4_n2_shift5 : vlp_resonate_rows4_n2_shift9;
+    static constexpr GroupFunction<ResonatorRowGroupArgs> kShift5[3] = {
+        vlp_resonate_rows1_shift5, vlp_resonate_rows2_shift5, vlp_resonate_rows3_shift5};
+    static constexpr GroupFunction<ResonatorRowGroupArgs> kShift9[3] = {
+        vlp_resonate_rows1_shift9, vlp_resonate_rows2_shift9, vlp_resonate_rows3_shift9};
+    GroupPlan<ResonatorRowGroupArgs> plan;
+    if (shift == 5) {
+      plan.Make(coefficient, lanes / kChannels, kShift5, vlp_resonate_rows4_n2_shift5);
+    } else {
+      plan.Make(coefficient, lanes / kChannels, kShift9, vlp_resonate_rows4_n2_shift9);
+    }
     while (len > 0) {
       const uint32_t here = len < kMaxRun ? len : kMaxRun;
-      for (size_t c = 0; c < kChannels && c < lanes; ++c) {
-        const size_t count = (lanes - c + kChannels - 1) / kChannels;  // lanes c, c + 4, ...
-        for (size_t i = 0; i < count;) {
-          const size_t l = c + kChannels * i;
+      for (size_t c = 0; c < kChannels; ++c) {
+        for (size_t g = 0; g < plan.count; ++g) {
+          const size_t l = c + kChannels * plan.first[g];
           const ResonatorRowGroupArgs group{channel0 + c * stride, here, coefficient + 2 * l, s1_state + l,
                                             s2_state + l};
-          if (count - i >= 4 && AllIntegersTwo(coefficient + 2 * l)) {
-            four_of_n2(&group);
-            i += 4;
-            continue;
-          }
-          const size_t n = count - i >= 3 ? 3 : count - i;
-          group_of_size[n - 1](&group);
-          i += n;
+          plan.function[g](&group);
         }
       }
       channel0 += here;
