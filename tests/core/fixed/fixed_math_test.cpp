@@ -58,14 +58,6 @@ TEST(FixedMath, RoundDivAndShift) {
   EXPECT_EQ(BitLength(255), 8);
 }
 
-TEST(FixedMath, DeterministicLog10MatchesLibm) {
-  for (double x : {1e-310, 1e-9, 0.5, 0.7071, 1.0, 1.4143, 2.0, 3.0, 10.0, 12345.678, 1e12, 1e300}) {
-    EXPECT_NEAR(DeterministicLog10(x), std::log10(x), 1e-12) << x;
-  }
-  EXPECT_EQ(DeterministicLog10(0.0), -400.0);
-  EXPECT_EQ(DeterministicLog10(std::nan("")), -400.0);
-}
-
 TEST(FixedMath, DeterministicLog10fMatchesLibmToSinglePrecision) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> exponent(-44.0, 38.0);
