@@ -25,18 +25,6 @@ constexpr int64_t MulQ30Round(int64_t a, int32_t b) {
   return hi * b * 4 + ((lo_product + (int64_t{1} << 29)) >> 30);
 }
 
-// floor(a * b / 2^shift), 0 <= shift <= 62, for a, b whose exact result
-// fits in int64. Same split as MulQ30; for shift > 32 the high part is
-// divided after the low part's carry is added, which is still exact:
-// floor(floor(X / 2^32) / 2^m) = floor(X / 2^(32+m)).
-constexpr int64_t MulShift(int64_t a, int32_t b, int shift) {
-  const int64_t hi = a >> 32;
-  const uint64_t lo = static_cast<uint64_t>(a) & 0xFFFFFFFFu;
-  const int64_t lo_product = static_cast<int64_t>(lo) * b;
-  if (shift <= 32) return hi * b * (int64_t{1} << (32 - shift)) + (lo_product >> shift);
-  return (hi * b + (lo_product >> 32)) >> (shift - 32);
-}
-
 // Number of significant bits of v (0 for 0).
 constexpr int BitLength(uint64_t v) {
   int n = 0;

@@ -53,8 +53,6 @@ constexpr CosSin CosSinQ30(uint32_t phase) {
   return {static_cast<int32_t>(cos), static_cast<int32_t>(sin)};
 }
 
-constexpr int32_t SinQ30(uint32_t phase) { return CosSinQ30(phase).sin; }
-
 // Q30 (peak 2^30 - 1) -> int16 with peak exactly 32767, rounded: the IQ
 // bank's reference tables, whose scale is then 32767 and |x * r| < 2^30
 // for every int16 sample x.

@@ -68,10 +68,4 @@ constexpr WindowReport MakeWindowReport(const Measurement& m, uint16_t sequence,
   return r;
 }
 
-// Configured frequency in mHz, rounded (frequencies up to 4.29 MHz).
-constexpr uint32_t FrequencyMilliHz(double frequency_hz) {
-  const double v = frequency_hz * 1000.0 + 0.5;
-  return v <= 0.0 ? 0u : (v >= 4294967295.0 ? 4294967295u : static_cast<uint32_t>(v));
-}
-
 }  // namespace vlp::protocol
