@@ -9,6 +9,7 @@ set(VLP_HOST_MODULES
   kernels     # host SIMD kernels for the fixed-point banks (runtime dispatch)
   geometry    # lens, distortion, PSD and pose models (templated, Ceres-ready)
   sim         # scenario -> capture + truth
+  boundaries  # optical boundaries: threshold angle, BER/PDR (which emitters to trust)
   cdma        # Kasami BPSK, correlation, PIC
   replay      # capture -> per-window impact points
   calib       # weak calibration with Ceres

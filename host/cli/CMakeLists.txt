@@ -3,7 +3,7 @@
 # (vlp/common/command_registry.h).
 add_executable(vlp main.cpp)
 target_link_libraries(vlp PRIVATE vlp_common)
-foreach(cmd IN ITEMS simulate replay decode calibrate locate live board reproduce)
+foreach(cmd IN ITEMS simulate replay decode calibrate locate live board boundaries reproduce)
   if(TARGET vlp_${cmd}_command)
     target_link_libraries(vlp PRIVATE vlp_${cmd}_command)
   endif()
