@@ -21,7 +21,7 @@ std::vector<WindowFix> LocateWindows(const calib::Calibration& calibration,
                                      const std::vector<ImpactWindow>& windows, const LocateOptions& options,
                                      std::vector<std::string>* notes) {
   const ReceiverModel model = ModelFromCalibration(calibration);
-  std::set<std::string> unknown;
+  std::set<std::string> unknown, beyond;
   std::vector<WindowFix> fixes;
   fixes.reserve(windows.size());
   for (const auto& w : windows) {
@@ -33,11 +33,20 @@ std::vector<WindowFix> LocateWindows(const calib::Calibration& calibration,
         unknown.insert(row.emitter);
         continue;
       }
+      if (!(geometry::IncidenceAngle(model.intrinsics, row.x_mm, row.y_mm) <= options.max_incidence_rad)) {
+        beyond.insert(row.emitter);
+        continue;
+      }
       obs.push_back({{e->xyz_mm[0], e->xyz_mm[1], e->xyz_mm[2]}, row.x_mm, row.y_mm, 0, 0});
     }
     fixes.push_back({w.window, w.t_s, Locate(model, obs, options)});
   }
   for (const auto& id : unknown) notes->push_back("emitter '" + id + "' is not in the calibration; its rows are ignored");
+  for (const auto& id : beyond) {
+    char limit[32];
+    std::snprintf(limit, sizeof limit, "%.2f", options.max_incidence_rad * kDegPerRad);
+    notes->push_back("emitter '" + id + "': rows beyond the " + limit + " deg threshold angle are not used");
+  }
   return fixes;
 }
 

@@ -93,6 +93,22 @@ TEST(ReceiverModel, BodyRayPointsAtTheEmitter) {
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(ray[i] / nr, body[i] / nb, 1e-12);
 }
 
+TEST(ReceiverModel, IncidenceAngleIsTheRaysAngleFromTheSensorAxis) {
+  ReceiverIntrinsics<double> in{8.1, 0.12, -0.07, 2e-3, 1e-5};
+  Misalignment<double> mis{0.01, -0.015, 0.02};
+  const Pose<double> pose{120.0, -340.0, 95.0, -1.5, 0.03, -0.02};
+  for (const double e0 : {120.0, 600.0, 1500.0}) {
+    const double e[3] = {e0, 400.0, 2950.0};
+    double x, y, p[3];
+    ASSERT_TRUE(ProjectToPsd(in, mis, pose, e, &x, &y));
+    // The emitter in the sensor frame: its angle from the sensor's z axis.
+    EmitterInPsdFrame(mis, pose, e, p);
+    const double expected = std::atan2(std::hypot(p[0], p[1]), p[2]);
+    EXPECT_NEAR(IncidenceAngle(in, x, y), expected, 1e-10) << e0;
+  }
+  EXPECT_DOUBLE_EQ(IncidenceAngle(in, in.cx_mm, in.cy_mm), 0.0);
+}
+
 TEST(ReceiverModel, WorksWithCeresJets) {
   using J = ceres::Jet<double, 1>;
   ReceiverIntrinsics<J> in{J(8.0, 0), J(0.0), J(0.0), J(0.0), J(0.0)};

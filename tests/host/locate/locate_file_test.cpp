@@ -2,11 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 
 #include "vlp/common/error.h"
+#include "vlp/locate/locate_flags.h"
 #include "support/temp_path.h"
 
 namespace vlp::locate {
@@ -85,6 +87,66 @@ TEST(LocateFile, LocatesWindowsAndSkipsFlaggedRows) {
   std::ostringstream out;
   WriteFixesCsv(out, fixes);
   EXPECT_EQ(out.str().substr(0, 55), "window,t_s,x_mm,y_mm,z_mm,yaw_deg,roll_deg,pitch_deg,em");
+}
+
+TEST(LocateFile, RowsBeyondTheThresholdAngleAreNotUsed) {
+  const calib::Calibration c = TwoEmitterCalibration();
+  const ReceiverModel m = ModelFromCalibration(c);
+  // Under emitter 2: it is near the axis, emitter 4 (600, 600 mm off) at ~16 deg.
+  const geometry::Pose<double> truth{0, 0, 100, 0.3, 0, 0};
+  double x2, y2, x4, y4;
+  ASSERT_TRUE(geometry::ProjectToPsd(m.intrinsics, m.misalignment, truth, c.emitters[0].xyz_mm, &x2, &y2));
+  ASSERT_TRUE(geometry::ProjectToPsd(m.intrinsics, m.misalignment, truth, c.emitters[1].xyz_mm, &x4, &y4));
+  const double incidence4_deg = geometry::IncidenceAngle(m.intrinsics, x4, y4) * 57.29577951308232;
+  ASSERT_GT(incidence4_deg, 15.0);
+  ASSERT_LT(geometry::IncidenceAngle(m.intrinsics, x2, y2) * 57.29577951308232, 2.0);
+  std::ostringstream csv;
+  csv.precision(17);
+  csv << "window,t_s,emitter,x_mm,y_mm,flags\n"
+      << "0,0.0,2," << x2 << "," << y2 << ",0\n"
+      << "0,0.0,4," << x4 << "," << y4 << ",0\n";
+  const std::string path = TempPath("impacts_boundary.csv");
+  WriteText(path, csv.str());
+  LocateOptions options;
+  options.height_mm = 100.0;
+  std::vector<std::string> notes;
+  auto fixes = LocateWindows(c, GroupByWindow(ReadImpacts(path)), options, &notes);
+  ASSERT_TRUE(fixes[0].fix.ok) << fixes[0].fix.error;
+  EXPECT_EQ(fixes[0].fix.emitters_used, 2);
+  EXPECT_TRUE(notes.empty());
+  // A threshold angle below emitter 4's incidence: it is left out, and
+  // with one emitter and no yaw there is no fix.
+  options.max_incidence_rad = (incidence4_deg - 0.5) / 57.29577951308232;
+  fixes = LocateWindows(c, GroupByWindow(ReadImpacts(path)), options, &notes);
+  EXPECT_FALSE(fixes[0].fix.ok);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("emitter '4': rows beyond the"), std::string::npos) << notes[0];
+  // With the yaw known, emitter 2 alone places the receiver.
+  notes.clear();
+  options.yaw_known = true;
+  options.yaw_rad = 0.3;
+  fixes = LocateWindows(c, GroupByWindow(ReadImpacts(path)), options, &notes);
+  ASSERT_TRUE(fixes[0].fix.ok) << fixes[0].fix.error;
+  EXPECT_EQ(fixes[0].fix.emitters_used, 1);
+  EXPECT_NEAR(fixes[0].fix.pose.x_mm, 0, 1e-6);
+  EXPECT_NEAR(fixes[0].fix.pose.y_mm, 0, 1e-6);
+}
+
+TEST(LocateFlags, MaxIncidenceIsCheckedAndConverted) {
+  const calib::Calibration c = TwoEmitterCalibration();
+  LocateFlags flags;
+  EXPECT_TRUE(std::isinf(ToLocateOptions(flags, c).max_incidence_rad));
+  flags.max_incidence_deg = 45.0;
+  EXPECT_NEAR(ToLocateOptions(flags, c).max_incidence_rad, M_PI / 4, 1e-15);
+  for (const double bad : {0.0, -3.0, 90.0, 120.0}) {
+    flags.max_incidence_deg = bad;
+    try {
+      ToLocateOptions(flags, c);
+      FAIL() << bad;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("--max-incidence-deg"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(LocateFile, TruncatedImpactFileIsAnError) {

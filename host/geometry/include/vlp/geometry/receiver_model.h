@@ -55,6 +55,20 @@ bool ProjectToPsd(const ReceiverIntrinsics<T>& in, const Misalignment<T>& mis, c
   return DistortImpact(in, xu, yu, x_psd_mm, y_psd_mm);
 }
 
+// Incidence angle of the ray behind a measured impact point, from the
+// sensor's optical axis: atan(|x'' - C| / f) of the undistorted point. It
+// needs no pose, so a receiver can judge each emitter before it locates
+// (optical boundaries: rays beyond the threshold angle are not trusted).
+template <class T>
+T IncidenceAngle(const ReceiverIntrinsics<T>& in, const T& x_mm, const T& y_mm) {
+  using std::atan2;
+  using std::sqrt;
+  T xu, yu;
+  UndistortImpact(in, x_mm, y_mm, &xu, &yu);
+  const T dx = xu - in.cx_mm, dy = yu - in.cy_mm;
+  return atan2(sqrt(dx * dx + dy * dy), in.f_mm);
+}
+
 // Inverse used by positioning: a measured impact point -> direction towards
 // the emitter in the receiver *body* frame (not normalised, z component of
 // the PSD-frame ray is 1).

@@ -8,6 +8,8 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
+
 #include <string>
 #include <vector>
 
@@ -26,6 +28,9 @@ struct LocateOptions {
   // calibrated misalignment already describes the sensor tilt) and solve
   // x, y, yaw (+ z if computed) by least squares instead of the full pose.
   bool level = false;
+  // Optical boundary (vlp boundaries): impact points whose ray came in
+  // further than this from the optical axis are not trusted, not used.
+  double max_incidence_rad = INFINITY;
 };
 
 struct Fix {

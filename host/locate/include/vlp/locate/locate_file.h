@@ -20,7 +20,8 @@ struct WindowFix {
 ReceiverModel ModelFromCalibration(const calib::Calibration& calibration);
 
 // One fix per window; rows with flags != 0, NaN impacts or emitters unknown
-// to the calibration are not used (unknown ids are reported in `notes`).
+// to the calibration are not used (unknown ids are reported in `notes`), nor
+// rows beyond options.max_incidence_rad (their emitters are noted too).
 std::vector<WindowFix> LocateWindows(const calib::Calibration& calibration,
                                      const std::vector<ImpactWindow>& windows, const LocateOptions& options,
                                      std::vector<std::string>* notes);

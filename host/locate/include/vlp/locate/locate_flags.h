@@ -16,9 +16,10 @@ struct LocateFlags {
   bool compute_height = false;
   double yaw_deg = NAN;    // NaN: unknown (no 1-emitter fixes)
   bool level = false;
+  double max_incidence_deg = NAN;  // NaN: every incidence is trusted
 };
 
-// --height-mm | --compute-height, --yaw-deg, --level on sub.
+// --height-mm | --compute-height, --yaw-deg, --level, --max-incidence-deg on sub.
 void AddLocateFlags(CLI::App* sub, LocateFlags* flags);
 
 LocateOptions ToLocateOptions(const LocateFlags& flags, const calib::Calibration& calibration);
