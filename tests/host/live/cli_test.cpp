@@ -1,14 +1,12 @@
 // `vlp live` and `vlp board` through the `vlp` executable: the same fixes as
 // `vlp decode` then `vlp locate`, and the one-line errors with exit status 2.
-#include <sys/wait.h>
-
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
 #include "live_test_data.h"
+#include "support/run_command.h"
 
 namespace vlp::live {
 namespace {
@@ -20,11 +18,8 @@ std::string Read(const std::string& path) {
   return s.str();
 }
 
-int RunVlp(const std::string& args, std::string* err = nullptr) {
-  const std::string err_path = testing::WriteTemp("cli.err", "");
-  const int status = std::system((std::string(VLP_EXE) + " " + args + " 2> " + err_path).c_str());
-  if (err != nullptr) *err = Read(err_path);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+int RunVlp(const std::string& args, std::string* err = nullptr, std::string* out = nullptr) {
+  return test_support::RunCommand(std::string(VLP_EXE) + " " + args, out, err);
 }
 
 TEST(LiveCli, UartFileGivesDecodeThenLocate) {
@@ -50,10 +45,10 @@ TEST(LiveCli, UartFileGivesDecodeThenLocate) {
     truth << i << "," << poses[i].x_mm << "," << poses[i].y_mm << "," << poses[i].z_mm << ","
           << poses[i].yaw_rad * 57.295779513082320876798 << "\n";
   const std::string truth_path = testing::WriteTemp("truth.csv", truth.str());
-  const std::string report = dir + "accuracy.txt";
-  ASSERT_EQ(RunVlp("accuracy " + dir + "live.csv --truth " + truth_path + " > " + report, &err), 0) << err;
-  EXPECT_NE(Read(report).find("5 windows at 5 positions (0 calibration positions left out), 0 without a fix"),
-            std::string::npos) << Read(report);
+  std::string report;
+  ASSERT_EQ(RunVlp("accuracy " + dir + "live.csv --truth " + truth_path, &err, &report), 0) << err;
+  EXPECT_NE(report.find("5 windows at 5 positions (0 calibration positions left out), 0 without a fix"),
+            std::string::npos) << report;
 }
 
 TEST(LiveCli, MissingCanInterfaceIsOneLineAndStatus2) {
