@@ -7,3 +7,5 @@ target_link_libraries(vlp_calib PUBLIC vlp_geometry vlp_common Ceres::ceres Eige
 
 add_library(vlp_calibrate_command OBJECT command.cpp)
 target_link_libraries(vlp_calibrate_command PUBLIC vlp_calib)
+
+vlp_add_fuzzer(calib_files_fuzzer SOURCES fuzz/calib_files_fuzzer.cpp LIBS vlp_calib vlp_fuzz_support)

@@ -94,6 +94,11 @@ long CsvTable::Integer(size_t row, size_t column) const {
     throw Error(path_, "line " + std::to_string(line_numbers_[row]) + ", column '" + header_[column] +
                            "': not an integer: '" + rows_[row][column] + "'");
   }
+  // Doubles hold every integer up to 2^53 exactly; beyond is no index or count of ours.
+  if (!(std::fabs(value) <= 9007199254740992.0)) {
+    throw Error(path_, "line " + std::to_string(line_numbers_[row]) + ", column '" + header_[column] +
+                           "': integer out of range: '" + rows_[row][column] + "'");
+  }
   return static_cast<long>(value);
 }
 

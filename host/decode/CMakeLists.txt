@@ -9,3 +9,4 @@ target_link_libraries(vlp_decode_command PUBLIC vlp_decode vlp_common)
 
 # libFuzzer target for the frame decoders (built only with VLP_BUILD_FUZZERS).
 vlp_add_fuzzer(decode_fuzzer SOURCES fuzz_decoder.cpp LIBS vlp_decode)
+vlp_add_fuzzer(stream_decode_fuzzer SOURCES fuzz_stream_decoder.cpp LIBS vlp_decode)

@@ -10,3 +10,5 @@ target_link_libraries(vlp_locate_command PUBLIC vlp_locate)
 # 2-emitter fix throughput against a full ceres::Solve peer (tools/bench-locate).
 add_executable(vlp_bench_locate EXCLUDE_FROM_ALL bench/bench_locate.cpp)
 target_link_libraries(vlp_bench_locate PRIVATE vlp_locate Ceres::ceres)
+
+vlp_add_fuzzer(impacts_fuzzer SOURCES fuzz/impacts_fuzzer.cpp LIBS vlp_locate vlp_fuzz_support)

@@ -9,3 +9,5 @@ if(TARGET vlp_capture)
   add_library(vlp_simulate_command OBJECT simulate_command.cpp)
   target_link_libraries(vlp_simulate_command PUBLIC vlp_sim vlp_capture vlp_common)
 endif()
+
+vlp_add_fuzzer(scenario_fuzzer SOURCES fuzz/scenario_fuzzer.cpp LIBS vlp_sim vlp_fuzz_support)

@@ -160,6 +160,14 @@ TEST(LocateFile, TruncatedImpactFileIsAnError) {
   } catch (const Error& e) {
     EXPECT_EQ(std::string(e.what()), path + ": missing column 'y_mm'");
   }
+  // An integer column beyond what a double holds exactly (found by impacts_fuzzer: UB before).
+  WriteText(path, "window,t_s,emitter,x_mm,y_mm,flags\n1e41,0.0,2,0.1,0.2,0\n");
+  try {
+    ReadImpacts(path);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": line 2, column 'window': integer out of range: '1e41'");
+  }
 }
 
 }  // namespace
