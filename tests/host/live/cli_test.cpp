@@ -36,6 +36,17 @@ TEST(LiveCli, UartFileGivesDecodeThenLocate) {
   ASSERT_EQ(RunVlp("locate " + dir + "decoded.csv --calib " + calib + " --out " + dir + "located.csv"), 0);
   EXPECT_EQ(Read(dir + "live.csv"), Read(dir + "located.csv"));
   EXPECT_EQ(Read(dir + "live.csv").substr(0, 14), "window,t_s,x_m");
+  // A threshold angle no ray is within: nothing is trusted, each emitter is noted once.
+  ASSERT_EQ(RunVlp("live --uart-file " + uart + " --calib " + calib + " --max-incidence-deg 0.001 --out " + dir +
+                       "bounded.csv",
+                   &err),
+            0)
+      << err;
+  EXPECT_NE(err.find("5 windows (0 located, 5 without a fix)"), std::string::npos) << err;
+  size_t noted = 0;
+  for (size_t at = err.find("deg threshold angle"); at != std::string::npos; at = err.find("deg threshold angle", at + 1))
+    ++noted;
+  EXPECT_EQ(noted, 2u) << err;  // 2 emitters, 5 windows
   // `vlp accuracy` reads it: against the poses the impact points came from.
   std::ostringstream truth;
   truth.precision(17);
