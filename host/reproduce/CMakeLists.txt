@@ -1,5 +1,6 @@
 # `vlp reproduce <name>`: each paper's reproductions live in their own folder
-# (seed000/: multiple-access paper, seed003/: weak-calibration paper) as OBJECT
+# (seed000/: multiple-access paper, seed002/: optical-boundaries paper,
+# seed003/: weak-calibration paper) as OBJECT
 # libraries vlp_reproduce_<folder> that register into
 # vlp/common/reproduction_registry.h. OBJECT libraries pass their objects only
 # to a direct dependent, so host/cli links each of them into `vlp` itself.

@@ -1,0 +1,13 @@
+# `vlp reproduce seed002`: the optical-boundaries paper (Sections 5.1, 5.2).
+add_library(vlp_seed002 STATIC proximity_error.cpp reproduction.cpp)
+target_include_directories(vlp_seed002 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vlp_seed002 PUBLIC vlp_boundaries vlp_common)
+
+if(DEFINED VLP_SHARED_DIR)
+  set(_seed002_reference "${VLP_SHARED_DIR}/reference")
+else()
+  set(_seed002_reference "${CMAKE_CURRENT_SOURCE_DIR}/../../../../shared/reference")
+endif()
+add_library(vlp_reproduce_seed002 OBJECT command.cpp)
+target_link_libraries(vlp_reproduce_seed002 PUBLIC vlp_seed002 vlp_common)
+target_compile_definitions(vlp_reproduce_seed002 PRIVATE VLP_SEED002_REFERENCE_DIR="${_seed002_reference}")
