@@ -15,6 +15,19 @@ double ConcentratorGain(const LinkBudget& link) {
 
 }  // namespace
 
+LinkBudget PaperTableTwoLink(double noise_variance, double height_m) {
+  LinkBudget l;
+  l.half_power_angle_rad = 38 * M_PI / 180;
+  l.transmit_power_w = 0.055;
+  l.detector_area_m2 = 1e-4;
+  l.responsivity = 1;
+  l.concentrator_index = 1.5;
+  l.field_of_view_rad = M_PI / 2;
+  l.noise_variance = noise_variance;
+  l.height_m = height_m;
+  return l;
+}
+
 double ReceivedPower(const LinkBudget& link, double irradiance_rad, double tilt_rad) {
   const double c = std::cos(irradiance_rad);
   if (!(c > 0)) return 0.0;

@@ -62,20 +62,6 @@ const Layout kLayouts[] = {
     {64, 16, nullptr, "another 1024-LED layout (for the spread)"},
 };
 
-// The paper's LED2 (TSFF 5510) and PD (TSOP 38238) of Table 2, noise of Table 4.
-boundaries::LinkBudget PaperLink(double noise_variance, double height_m) {
-  boundaries::LinkBudget l;
-  l.half_power_angle_rad = 38 * kRad;
-  l.transmit_power_w = 0.055;
-  l.detector_area_m2 = 1e-4;
-  l.responsivity = 1;
-  l.concentrator_index = 1.5;
-  l.field_of_view_rad = 90 * kRad;
-  l.noise_variance = noise_variance;
-  l.height_m = height_m;
-  return l;
-}
-
 }  // namespace
 
 void RunReproduction(const ReproductionOptions& o) {
@@ -139,7 +125,7 @@ void RunReproduction(const ReproductionOptions& o) {
   std::vector<AngleRow> angles;
   for (double h : {1.0, 3.0}) {
     for (int bits : {4, 12}) {
-      const double phi = boundaries::ThresholdAngle(PaperLink(noise, h), boundaries::RequiredSnr(0.8, bits));
+      const double phi = boundaries::ThresholdAngle(boundaries::PaperTableTwoLink(noise, h), boundaries::RequiredSnr(0.8, bits));
       angles.push_back({h, bits, phi / kRad});
     }
   }

@@ -12,18 +12,16 @@ namespace {
 
 constexpr double kRad = M_PI / 180.0;
 
-// The paper's LED2 (TSFF 5510) and PD (Table 2) at 1 m, noise of Table 4.
-LinkBudget PaperLink() {
-  LinkBudget l;
-  l.half_power_angle_rad = 38 * kRad;
-  l.transmit_power_w = 0.055;
-  l.detector_area_m2 = 1e-4;
-  l.responsivity = 1;
-  l.concentrator_index = 1.5;
-  l.field_of_view_rad = 90 * kRad;
-  l.noise_variance = 1.04e-12;
-  l.height_m = 1.0;
-  return l;
+// The paper's LED2 and PD (Table 2) at 1 m, noise of Table 4.
+LinkBudget PaperLink() { return PaperTableTwoLink(1.04e-12, 1.0); }
+
+TEST(ThresholdAngle, PaperLinkIsTableTwo) {
+  const LinkBudget l = PaperLink();
+  EXPECT_NEAR(l.half_power_angle_rad, 38 * kRad, 1e-15);
+  EXPECT_EQ(l.transmit_power_w, 0.055);
+  EXPECT_EQ(l.detector_area_m2, 1e-4);
+  EXPECT_EQ(l.concentrator_index, 1.5);
+  EXPECT_NEAR(l.field_of_view_rad, 90 * kRad, 1e-15);
 }
 
 TEST(ThresholdAngle, OnAxisPowerIsEquationOne) {

@@ -19,6 +19,11 @@ struct LinkBudget {
   double height_m = 0;              // vertical LED-to-receiver-plane distance h
 };
 
+// The paper's own link (Table 2): LED2 (VISHAY TSFF 5510: half angle 38 deg,
+// 55 mW) and the TSOP 38238 detector (1 cm^2, concentrator n = 1.5, 90 deg
+// field of view, responsivity 1), h below the LED, with noise sigma_t^2.
+LinkBudget PaperTableTwoLink(double noise_variance, double height_m);
+
 // Eq. 1-3 at irradiance phi with the receiver tilted by tilt (psi = phi + tilt).
 double ReceivedPower(const LinkBudget& link, double irradiance_rad, double tilt_rad = 0);
 // Eq. 4: (R Pr)^2 / sigma_t^2, linear.
