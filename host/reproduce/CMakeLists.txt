@@ -6,6 +6,12 @@
 # to a direct dependent, so host/cli links each of them into `vlp` itself.
 add_library(vlp_reproduce_command OBJECT command.cpp)
 target_link_libraries(vlp_reproduce_command PUBLIC vlp_common)
+# The papers' tables as CSV (shared/reference, beside the repository).
+if(DEFINED VLP_SHARED_DIR)
+  set(VLP_REFERENCE_DIR "${VLP_SHARED_DIR}/reference")
+else()
+  set(VLP_REFERENCE_DIR "${PROJECT_SOURCE_DIR}/../shared/reference")
+endif()
 foreach(part IN ITEMS seed000 seed002 seed003)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
