@@ -7,8 +7,10 @@ Stack: every object compiled with -fcallgraph-info=su leaves a .ci file
 (GCC's VCG call graph with each function's frame); the worst case is the
 deepest path from each root (reset, each interrupt), plus the interrupts
 stacked on top of the main path (each preempts at most once: distinct
-priorities). Calls the graph cannot resolve (indirect) are listed; the bound
-then holds only if they stay within the listed functions.
+priorities), plus the largest leaf the graph does not see: a libgcc helper
+or one of the board's assembly kernels (measured from the image's
+prologues). Calls the graph cannot resolve (indirect) are listed; the bound
+then holds only if they stay within the listed functions or those leaves.
 """
 import argparse
 import glob
@@ -67,6 +69,38 @@ def callgraph(objects_dir, indirect_targets):
             edges.setdefault(alias, set()).update(edges.get(n, ()))
     external = sorted({d for ds in edges.values() for d in ds if d not in frames})
     return frames, edges, dynamic, len(files), indirect_sites, sorted(targets), external
+
+
+def assembly_leaf_frames(objdump, elf):
+    """Stack bytes of the board's assembly kernels (extern "C" vlp_*): leaves
+    that GCC's call graph only names. Every stack-growing instruction in the
+    function's text counts once (push, stmdb sp!, vpush, sub sp)."""
+    out = subprocess.run([objdump, "-d", elf], capture_output=True, text=True, check=True).stdout
+    frames, name = {}, None
+    for line in out.splitlines():
+        m = re.match(r"^[0-9a-f]+ <(vlp_\w+)>:$", line)
+        if m:
+            name = m.group(1)
+            frames[name] = 0
+            continue
+        if re.match(r"^[0-9a-f]+ <", line):
+            name = None
+        if name is None:
+            continue
+        m = re.search(r"\t(push(?:\.w)?|stmdb(?:\.w)?\s+sp!,|vpush)\s*\{([^}]*)\}", line)
+        if m:
+            regs = 0
+            for part in m.group(2).split(","):
+                part = part.strip()
+                r = re.match(r"([rsd])(\d+)-[rsd](\d+)$", part)
+                width = 8 if part.startswith("d") else 4
+                regs += (int(r.group(3)) - int(r.group(2)) + 1) * width if r else width
+            frames[name] += regs
+            continue
+        m = re.search(r"\tsub(?:\.w)?\s+sp,\s*(?:sp,\s*)?#(\d+)", line)
+        if m:
+            frames[name] += int(m.group(1))
+    return frames
 
 
 def worst(root, frames, edges, names, memo, stack):
@@ -137,11 +171,17 @@ def main():
     # Exception entry stacks 8 words (26 with the FPU context) per level.
     exception_frame = 26 * 4
     interrupts = [d + exception_frame for r, d in per_root.items() if r != main_root and r != "DefaultHandler"]
-    # libgcc's soft-float/64-bit division helpers are called implicitly (not
-    # in GCC's call graph); they are leaves of at most a few words.
-    library_leaf = 64
+    # Leaves outside GCC's call graph: libgcc's soft-float/64-bit division
+    # helpers (called implicitly; at most a few words) and the board's
+    # assembly kernels (measured from the image). One leaf at a time sits on
+    # top of the deepest path.
+    assembly = assembly_leaf_frames(a.size.replace("-size", "-objdump"), a.elf)
+    deepest_asm = max(assembly.items(), key=lambda kv: kv[1]) if assembly else ("none", 0)
+    library_leaf = max(64, deepest_asm[1])
     total = per_root.get(main_root, 0) + library_leaf + sum(interrupts)
-    lines.append("  worst case: main path %d + library leaf %d + interrupts (each + %d-byte FP exception frame) %s = %d bytes (budget %d)"
+    lines.append("  leaves: libgcc <= 64 bytes; %d assembly kernels <= %d bytes (%s)"
+                 % (len(assembly), deepest_asm[1], deepest_asm[0]))
+    lines.append("  worst case: main path %d + leaf %d + interrupts (each + %d-byte FP exception frame) %s = %d bytes (budget %d)"
                  % (per_root.get(main_root, 0), library_leaf, exception_frame,
                     "+".join(str(i) for i in interrupts) or "0", total, a.stack_bytes))
     if indirect_sites:
