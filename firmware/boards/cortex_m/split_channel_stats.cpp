@@ -41,6 +41,35 @@ vlp_split_frame_pairs:
   pop {r4-r11, pc}
   .size vlp_split_frame_pairs, .-vlp_split_frame_pairs
 
+@ void vlp_taper_rows(channel0 r0, stride_bytes r1, weights r2, pairs r3)
+@ rows r0, r4, r5, r6; r7/r8 the pair's weights (Q15 <= 32767, so their
+@ bottom halves), r12 = 2^14; per row: r9 = x1:x0, r10 = x0 w0 + 2^14,
+@ r11 = x1 w1 + 2^14, then [x1 w1 >> 15 : x0 w0 >> 15] back.
+  .section .text.vlp_taper_rows,"ax",%progbits
+  .global vlp_taper_rows
+  .type vlp_taper_rows, %function
+  .thumb_func
+vlp_taper_rows:
+  push {r4-r11, lr}
+  add.w r4, r0, r1
+  add.w r5, r4, r1
+  add.w r6, r5, r1
+  mov.w r12, #0x4000
+1:
+  ldrd r7, r8, [r2], #8
+  .irp row, r0, r4, r5, r6
+  ldr r9, [\row]
+  smlabb r10, r9, r7, r12
+  smlatb r11, r9, r8, r12
+  lsl.w r11, r11, #1
+  pkhtb r9, r11, r10, asr #15
+  str r9, [\row], #4
+  .endr
+  subs r3, r3, #1
+  bne 1b
+  pop {r4-r11, pc}
+  .size vlp_taper_rows, .-vlp_taper_rows
+
 @ void vlp_row_moments(row r0, octets r1, stats r2 {int64 sum; uint64 sum_sq})
   .section .text.vlp_row_moments,"ax",%progbits
   .global vlp_row_moments

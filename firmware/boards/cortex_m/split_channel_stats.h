@@ -32,6 +32,10 @@ uint32_t vlp_split_frame_pairs(const vlp::AdcFrame* frames, uint32_t pairs, int1
 // stats->sum += sum x, stats->sum_sq += sum x^2 over 8*octets samples of a
 // word-aligned row, octets >= 1.
 void vlp_row_moments(const int16_t* row, uint32_t octets, vlp::demod::ChannelStats* stats);
+// demod::TaperRows over 2*pairs samples of 4 word-aligned rows (channel0,
+// stride_bytes a multiple of 4): per sample pair and row one LDR, SMLABB and
+// SMLATB (x w + 2^14, 32-bit), LSL, PKHTB (both >> 15 into one word), STR.
+void vlp_taper_rows(int16_t* channel0, uint32_t stride_bytes, const int32_t* weights, uint32_t pairs);
 }
 
 namespace vlp::firmware {
@@ -75,6 +79,19 @@ struct SplitChannelStats {
                                                           clip_high, stats);
     }
     return clipped;
+  }
+
+  static void TaperRows(int16_t* channel0, size_t stride, const int32_t* weights, size_t n) {
+    if (stride % 2 != 0) return demod::TaperRows(channel0, stride, weights, n);
+    if ((reinterpret_cast<uintptr_t>(channel0) & 3u) != 0 && n > 0) {  // an odd start: one sample first
+      demod::TaperRows(channel0, stride, weights, 1);
+      ++channel0;
+      ++weights;
+      --n;
+    }
+    const uint32_t pairs = static_cast<uint32_t>(n / 2);
+    if (pairs > 0) vlp_taper_rows(channel0, static_cast<uint32_t>(stride * sizeof(int16_t)), weights, pairs);
+    if ((n & 1u) != 0) demod::TaperRows(channel0 + n - 1, stride, weights + n - 1, 1);
   }
 
  private:

@@ -46,10 +46,21 @@ inline void SplitChannels(const AdcFrame* frames, size_t n, int16_t* channel0, s
   }
 }
 
+// A tapered segment's rows: x = (x w + 2^14) >> 15 for the 4 rows
+// channel0 + c * stride, w = weights[t] in Q15 [0, 32767] (one taper zone);
+// |x w| < 2^30, and the result fits int16.
+inline void TaperRows(int16_t* channel0, size_t stride, const int32_t* weights, size_t n) {
+  for (size_t c = 0; c < kChannels; ++c) {
+    int16_t* row = channel0 + c * stride;
+    for (size_t t = 0; t < n; ++t) row[t] = static_cast<int16_t>((row[t] * weights[t] + (1 << 14)) >> 15);
+  }
+}
+
 // The default StatsKernel of the banks. A StatsKernel has
-//   Accumulate(frames, n, clip_low, clip_high, stats) -> clipped count, and
+//   Accumulate(frames, n, clip_low, clip_high, stats) -> clipped count,
 //   SplitAndAccumulate(frames, n, channel0, stride, clip_low, clip_high, stats):
-//     the same, and SplitChannels in the same pass where a kernel can.
+//     the same, and SplitChannels in the same pass where a kernel can, and
+//   TaperRows(channel0, stride, weights, n): the rows' taper, as above.
 struct PortableChannelStats {
   static uint32_t Accumulate(const AdcFrame* frames, size_t n, int16_t clip_low, int16_t clip_high,
                              ChannelStats stats[kChannels]) {
@@ -59,6 +70,9 @@ struct PortableChannelStats {
                                      int16_t clip_low, int16_t clip_high, ChannelStats stats[kChannels]) {
     SplitChannels(frames, n, channel0, stride);
     return AccumulateChannelStats(frames, n, clip_low, clip_high, stats);
+  }
+  static void TaperRows(int16_t* channel0, size_t stride, const int32_t* weights, size_t n) {
+    demod::TaperRows(channel0, stride, weights, n);
   }
 };
 

@@ -73,12 +73,7 @@ class BasicIqDemodulatorBank
   uint32_t MixSegment(const AdcFrame* frames, uint32_t len, const int32_t* weights,
                       uint32_t chunk_position) {
     const uint32_t clipped = Base::SplitAndAccumulateStats(frames, len, &samples_[0][chunk_position], kChunkFrames);
-    if (weights != nullptr) {
-      for (size_t c = 0; c < kChannels; ++c) {
-        int16_t* row = &samples_[c][chunk_position];
-        for (uint32_t u = 0; u < len; ++u) row[u] = static_cast<int16_t>((row[u] * weights[u] + (1 << 14)) >> 15);
-      }
-    }
+    if (weights != nullptr) StatsKernel::TaperRows(&samples_[0][chunk_position], kChunkFrames, weights, len);
     for (size_t c = 0; c < kChannels; ++c) {
       MixKernel::MixEmitters(&samples_[c][chunk_position], ref_, num_emitters_, chunk_position, len,
                              &partial_[0][c], kChannels);

@@ -78,7 +78,7 @@ void CompareChainWithDouble(Estimator estimator) {
     tone.frequency_hz = f;
     tone.phase_rad = trial;
     for (int c = 0; c < 4; ++c) tone.amplitude[c] = 8000 * w[c];
-    s.tones = {tone};
+    s.tones.assign(1, tone);  // not = {tone}: GCC 12 warns falsely (-Wnonnull) on that
     s.noise_rms = 20;
     s.seed = trial;
     for (double& d : s.dc) d = 3000;
@@ -115,7 +115,7 @@ TEST(SnrEstimate, FollowsTheRequestedNoise) {
   // stays at or below 40 dB.
   for (double sigma : {10.0, 30.0, 100.0}) {
     testing::SignalSpec s;
-    s.tones = {testing::UniformTone(f, a)};
+    s.tones.assign(1, testing::UniformTone(f, a));
     s.noise_rms = sigma;
     for (double& d : s.dc) d = 500;
     demod::IqDemodulatorBank bank(testing::MakeBankConfig({f}, fs, 100000));

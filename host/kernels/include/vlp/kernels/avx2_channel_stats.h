@@ -28,6 +28,9 @@ struct Avx2ChannelStats {
     demod::SplitChannels(frames, n, channel0, stride);
     return Avx2AccumulateChannelStats(frames, n, clip_low, clip_high, stats);
   }
+  static void TaperRows(int16_t* channel0, size_t stride, const int32_t* weights, size_t n) {
+    demod::TaperRows(channel0, stride, weights, n);  // the compiler vectorises the loop
+  }
 };
 
 }  // namespace vlp::kernels
