@@ -40,7 +40,9 @@ RawSidecar ParseRawSidecar(const std::string& text, const std::string& name) {
       s.sample_rate_hz = *v;
       have_rate = true;
     } else if (key == "channels") {
-      const auto v = value.value<int64_t>();
+      // Not value<int64_t>() on a float: toml++ converts it, with undefined behaviour
+      // beyond int64 (the raw reader fuzzer's find).
+      const auto v = value.is_integer() ? value.value<int64_t>() : std::nullopt;
       if (!v) throw Error(name, "channels must be an integer");
       if (*v != static_cast<int64_t>(kChannels))
         throw Error(name, "channels = " + std::to_string(*v) + "; need 4 (X1, X2, Y1, Y2)");

@@ -62,6 +62,8 @@ TEST_F(RawFiles, BadInputs) {
   const std::string p = Write("t.raw", Frames(3) + "abc");
   EXPECT_NE(ErrorOf(p, 1e6).find("truncated raw capture"), std::string::npos);
   const std::string q = Write("s.raw", Frames(3));
+  Write("s.raw.toml", "sample_rate_hz = 1e6\nchannels = 4.9995e22\n");  // found by raw_reader_fuzzer
+  EXPECT_NE(ErrorOf(q, std::nullopt).find("channels must be an integer"), std::string::npos);
   Write("s.raw.toml", "sample_rate_hz = 1e6\nchannels = 2\n");
   EXPECT_NE(ErrorOf(q, std::nullopt).find("channels = 2; need 4"), std::string::npos);
   Write("s.raw.toml", "sample_rate_hz = 1e6\nrate = 3\n");
