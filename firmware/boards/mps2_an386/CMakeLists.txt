@@ -37,6 +37,15 @@ target_include_directories(vlp_watchdog_check PRIVATE ${_cortex_m} ${PROJECT_SOU
 target_link_libraries(vlp_watchdog_check PRIVATE vlp_firmware_config)
 target_link_options(vlp_watchdog_check PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld -L${_cortex_m})
 
+# The assembly kernels against the portable ones, word for word (fw-qemu test).
+add_executable(vlp_kernel_check kernel_check.cpp board_mps2.cpp vectors.cpp ${_cortex_m}/startup.cpp
+               ${_cortex_m}/smlald_mix_kernel.cpp ${_cortex_m}/split_channel_stats.cpp
+               ${_cortex_m}/smlal_resonator_kernel.cpp)
+set_target_properties(vlp_kernel_check PROPERTIES SUFFIX .elf)
+target_include_directories(vlp_kernel_check PRIVATE ${_cortex_m} ${PROJECT_SOURCE_DIR}/firmware/app)
+target_link_libraries(vlp_kernel_check PRIVATE vlp_firmware_config)
+target_link_options(vlp_kernel_check PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld -L${_cortex_m})
+
 # Host programs for the tests, built natively as an external project.
 include(ExternalProject)
 set(_host_tools ${CMAKE_BINARY_DIR}/host-tools)
@@ -65,3 +74,8 @@ add_test(NAME firmware_qemu_watchdog_fires
                  -kernel $<TARGET_FILE:vlp_watchdog_check>)
 set_tests_properties(firmware_qemu_watchdog_fires PROPERTIES
   PASS_REGULAR_EXPRESSION "watchdog expired")
+add_test(NAME firmware_qemu_kernels_match_portable
+         COMMAND timeout 120 qemu-system-arm -M mps2-an386 -display none -monitor none -serial null
+                 -semihosting-config enable=on,target=native -icount shift=0,align=off,sleep=off
+                 -kernel $<TARGET_FILE:vlp_kernel_check>)
+set_tests_properties(firmware_qemu_kernels_match_portable PROPERTIES FAIL_REGULAR_EXPRESSION "MISMATCH")
