@@ -2,6 +2,7 @@
 # Modules are listed explicitly, in dependency order.
 set(VLP_HOST_MODULES
   common      # small host helpers: errors, CSV writing
+  rows        # the integer impact row and its one CSV/JSONL codec
   reference   # double-precision references of the core's algorithms
   capture     # WAV / raw capture readers and writers
   config      # receiver.toml parsing
@@ -14,7 +15,7 @@ set(VLP_HOST_MODULES
   replay      # capture -> per-window impact points
   calib       # weak calibration with Ceres
   locate      # positioning from impact points
-  decode      # measurement frames (UART/CAN) -> replay CSV
+  decode      # measurement frames (UART/CAN) -> impact rows
   live        # `vlp live` (frames from SocketCAN/serial -> fixes) and `vlp board` (GPIO)
   reproduce   # paper table reproductions
   cli         # the `vlp` command

@@ -4,14 +4,15 @@ function(vlp_add_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} vlp_test_support GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "VLP_SHARED_DIR=${VLP_SHARED_DIR}")
+  # Test binaries are not bin/vlp: point them at the staged data (data_dir.h).
+  add_dependencies(${name} vlp_data)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "VLP_DATA_DIR=${VLP_DATA_STAGE}")
 endfunction()
-
-set(VLP_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder with papers and reference tables")
 
 add_subdirectory(support)
 
-file(GLOB _test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/core/* ${CMAKE_CURRENT_SOURCE_DIR}/host/* ${CMAKE_CURRENT_SOURCE_DIR}/firmware)
+file(GLOB _test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/core/* ${CMAKE_CURRENT_SOURCE_DIR}/host/*
+     ${CMAKE_CURRENT_SOURCE_DIR}/firmware ${CMAKE_CURRENT_SOURCE_DIR}/install ${CMAKE_CURRENT_SOURCE_DIR}/tools)
 list(SORT _test_dirs)
 foreach(dir IN LISTS _test_dirs)
   get_filename_component(_name ${dir} NAME)
@@ -27,3 +28,8 @@ foreach(dir IN LISTS _test_dirs)
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# Against a real Linux kernel in a VM (label kernel; host builds without sanitizers).
+if(NOT VLP_ONLY_MODULES)
+  add_subdirectory(kernel)
+endif()

@@ -4,18 +4,22 @@ add_library(vlp_firmware_config STATIC app_config.cpp)
 target_include_directories(vlp_firmware_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vlp_firmware_config PUBLIC vlp_core)
 
-# The board picks the IQ mix kernel (its board_mix_kernel.h): VLP_BOARD_INCLUDE.
-if(NOT VLP_BOARD_INCLUDE)
-  set(VLP_BOARD_INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/../boards/host)
-endif()
-add_library(vlp_firmware_app STATIC receiver_app.cpp firmware_main.cpp)
-target_include_directories(vlp_firmware_app PRIVATE ${VLP_BOARD_INCLUDE})
-target_link_libraries(vlp_firmware_app PUBLIC vlp_firmware_config)
+# A kernel set is a target whose compile definitions name its header
+# (VLP_BOARD_KERNEL_SET_HEADER) and its vlp::demod::KernelSet type
+# (VLP_BOARD_KERNEL_SET). The core's portable set: the host board's, and the
+# MCU boards' benchmark peer (tools/bench-firmware).
+add_library(vlp_portable_kernels INTERFACE)
+target_link_libraries(vlp_portable_kernels INTERFACE vlp_core)
+target_compile_definitions(vlp_portable_kernels INTERFACE
+  VLP_BOARD_KERNEL_SET_HEADER="vlp/demod/kernel_set.h"
+  VLP_BOARD_KERNEL_SET=vlp::demod::PortableKernelSet)
 
-# On the MCU boards, the same app with the portable kernels of the core
-# (firmware/boards/host/board_mix_kernel.h): tools/bench-firmware's peer.
-if(VLP_BOARD_INCLUDE MATCHES "cortex_m$")
-  add_library(vlp_firmware_app_portable STATIC receiver_app.cpp firmware_main.cpp)
-  target_include_directories(vlp_firmware_app_portable PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../boards/host)
-  target_link_libraries(vlp_firmware_app_portable PUBLIC vlp_firmware_config)
-endif()
+# vlp_add_firmware_app(<name> <kernel set target>): the app built with that
+# set. vlp_firmware_app uses the board's (vlp_board_kernels, defined by the
+# board's CMakeLists.txt).
+function(vlp_add_firmware_app name kernels)
+  add_library(${name} STATIC ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/receiver_app.cpp
+                             ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/firmware_main.cpp)
+  target_link_libraries(${name} PUBLIC vlp_firmware_config PRIVATE ${kernels})
+endfunction()
+vlp_add_firmware_app(vlp_firmware_app vlp_board_kernels)

@@ -3,13 +3,18 @@
 #include <new>
 
 #include "board.h"
-#include "board_mix_kernel.h"
 #include "text_format.h"
-#include "vlp/demod/goertzel_bank.h"
-#include "vlp/demod/iq_demodulator_bank.h"
+#include "vlp/demod/kernel_set.h"
 #include "vlp/protocol/can_mapping.h"
 #include "vlp/protocol/uart_link.h"
 #include "vlp/receiver/receiver.h"
+
+// The kernel set this app is built with: the target it links
+// (firmware/app/CMakeLists.txt, vlp_add_firmware_app) names it.
+#if !defined(VLP_BOARD_KERNEL_SET_HEADER) || !defined(VLP_BOARD_KERNEL_SET)
+#error "link a kernel set target (vlp_board_kernels, vlp_portable_kernels): it defines VLP_BOARD_KERNEL_SET"
+#endif
+#include VLP_BOARD_KERNEL_SET_HEADER
 
 namespace vlp::firmware {
 namespace {
@@ -87,8 +92,9 @@ void RunLoop(Receiver<Bank>& receiver, AppRing& ring) {
   }
 }
 
-using IqReceiver = Receiver<demod::BasicIqDemodulatorBank<BoardMixKernel, BoardChannelStats>>;
-using GoertzelReceiver = Receiver<demod::BasicGoertzelBank<BoardResonatorKernel, BoardChannelStats>>;
+using BoardKernelSet = VLP_BOARD_KERNEL_SET;
+using IqReceiver = Receiver<demod::IqBankFor<BoardKernelSet>>;
+using GoertzelReceiver = Receiver<demod::GoertzelBankFor<BoardKernelSet>>;
 
 // One static buffer for whichever receiver the configuration picks (only
 // one ever runs; the IQ bank's tables are most of the RAM).
@@ -112,19 +118,19 @@ int RunReceiverApp(AppRing& ring) {
     board::Log(error);
     return 2;
   }
-  const ReceiverConfig rc = MakeReceiverConfig(app_config);
-  const demod::ConfigStatus status = demod::Validate(rc.bank);
-  if (status != demod::ConfigStatus::kOk) {
+  const config::ParamsStatus status = config::Validate(app_config);
+  if (status != config::ParamsStatus::kOk) {
     TextLine line;
-    line.Add("config: ").Add(demod::ConfigStatusText(status));
+    line.Add("config: ").Add(config::ParamsStatusText(status));
     board::Log(line.c_str());
     return 2;
   }
+  const ReceiverConfig rc = MakeReceiverConfig(app_config);
   if (!board::OpenSource(app_config, &error)) {
     board::Log(error);
     return 2;
   }
-  if (app_config.method == protocol::Method::kIq)
+  if (app_config.method == config::Method::kIq)
     RunLoop(Construct<IqReceiver>(rc), ring);
   else
     RunLoop(Construct<GoertzelReceiver>(rc), ring);

@@ -7,4 +7,5 @@ target_compile_features(vlp_boundaries PUBLIC cxx_std_17)
 target_link_libraries(vlp_boundaries PUBLIC vlp_sim)
 
 add_library(vlp_boundaries_command OBJECT command.cpp)
+vlp_add_command(vlp_boundaries_command)
 target_link_libraries(vlp_boundaries_command PUBLIC vlp_boundaries vlp_common)

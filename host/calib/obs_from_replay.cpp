@@ -6,6 +6,7 @@
 
 #include "vlp/common/csv_table.h"
 #include "vlp/common/error.h"
+#include "vlp/rows/impact_row_codec.h"
 
 namespace vlp::calib {
 
@@ -24,27 +25,23 @@ std::vector<CalibrationPosition> ObservationsFromReplay(const std::string& repla
       throw Error(truth_csv, "window " + std::to_string(w) + " has rows with different receiver poses");
   }
 
-  const CsvTable replay = CsvTable::Read(replay_csv);
-  const size_t r_w = replay.Column("window"), r_e = replay.Column("emitter"), r_x = replay.Column("x_mm"),
-               r_y = replay.Column("y_mm"), r_f = replay.Column("flags");
+  const std::vector<rows::ImpactRow> replay = rows::ReadImpactRows(replay_csv);
   struct Sum {
     double x = 0, y = 0;
     int n = 0;
   };
   std::map<PoseKey, std::map<std::string, Sum>> sums;
   std::vector<PoseKey> order;
-  for (size_t r = 0; r < replay.num_rows(); ++r) {
-    const long w = replay.Integer(r, r_w);
-    const auto it = pose_of_window.find(w);
+  for (const rows::ImpactRow& row : replay) {
+    const auto it = pose_of_window.find(row.window);
     if (it == pose_of_window.end())
-      throw Error(replay_csv, "window " + std::to_string(w) + " is not in the truth file " + truth_csv);
+      throw Error(replay_csv, "window " + std::to_string(row.window) + " is not in the truth file " + truth_csv);
     if (!sums.count(it->second)) order.push_back(it->second);
     auto& per_emitter = sums[it->second];
-    const double x = replay.NumberAllowNan(r, r_x), y = replay.NumberAllowNan(r, r_y);
-    if (replay.Integer(r, r_f) != 0 || !std::isfinite(x) || !std::isfinite(y)) continue;
-    Sum& s = per_emitter[replay.Text(r, r_e)];
-    s.x += x;
-    s.y += y;
+    if (row.flags != 0) continue;
+    Sum& s = per_emitter[std::to_string(row.emitter)];
+    s.x += row.x_nm / 1e6;  // the double nearest the printed mm, as strtod reads it
+    s.y += row.y_nm / 1e6;
     ++s.n;
   }
   std::vector<CalibrationPosition> positions;

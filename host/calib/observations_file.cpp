@@ -6,6 +6,8 @@
 
 #include "vlp/common/csv_table.h"
 #include "vlp/common/error.h"
+#include "vlp/common/output_file.h"
+#include "vlp/common/number_format.h"
 
 namespace vlp::calib {
 
@@ -42,8 +44,12 @@ std::vector<CalibrationPosition> ReadObservations(const std::string& path) {
 }
 
 void WriteObservations(const std::string& path, const std::vector<CalibrationPosition>& positions) {
-  std::ofstream out(path);
-  if (!out) throw Error(path, "cannot open for writing");
+  OutputFile out(path);
+  WriteObservations(out.stream(), positions);
+  out.Commit();
+}
+
+void WriteObservations(std::ostream& out, const std::vector<CalibrationPosition>& positions) {
   out << "position,emitter,rx_x_mm,rx_y_mm,rx_z_mm,rx_yaw_deg,sigma_xy_mm,sigma_z_mm,sigma_yaw_deg,x_mm,y_mm\n";
   char line[512];
   for (const auto& p : positions) {
@@ -51,10 +57,9 @@ void WriteObservations(const std::string& path, const std::vector<CalibrationPos
       std::snprintf(line, sizeof line, "%s,%s,%.6f,%.6f,%.6f,%.6f,%.6g,%.6g,%.6g,%.9f,%.9f\n", p.name.c_str(),
                     i.emitter.c_str(), p.x_mm, p.y_mm, p.z_mm, p.yaw_deg, p.sigma_xy_mm, p.sigma_z_mm,
                     p.sigma_yaw_deg, i.x_mm, i.y_mm);
-      out << line;
+      out << WithoutNegativeZeros(line);
     }
   }
-  if (!out) throw Error(path, "write failed");
 }
 
 }  // namespace vlp::calib

@@ -4,57 +4,37 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "little_endian.h"
 #include "vlp/common/error.h"
+#include "vlp/common/input_file.h"
+#include "vlp/common/number_format.h"
+#include "vlp/common/toml_reader.h"
 
 namespace vlp::capture {
 namespace {
 
 constexpr size_t kFrameBytes = kChannels * 2;
 
-std::string FormatRate(double hz) {
-  std::ostringstream s;
-  s.precision(12);
-  s << hz;
-  return s.str();
-}
-
 }  // namespace
 
 RawSidecar ParseRawSidecar(const std::string& text, const std::string& name) {
-  toml::table t;
-  try {
-    t = toml::parse(text, name);
-  } catch (const toml::parse_error& e) {
-    throw Error(name, std::string("TOML error at line ") + std::to_string(e.source().begin.line) +
-                          ": " + std::string(e.description()));
-  }
+  return ParseRawSidecar(TomlDocument::Parse(text, name));
+}
+
+RawSidecar ParseRawSidecar(const TomlDocument& doc) {
+  const TomlTable t = doc.Root();
   RawSidecar s;
-  bool have_rate = false;
-  for (const auto& [key, value] : t) {
-    if (key == "sample_rate_hz") {
-      const auto v = value.value<double>();
-      if (!v || !std::isfinite(*v) || *v <= 0) throw Error(name, "sample_rate_hz must be a positive number");
-      s.sample_rate_hz = *v;
-      have_rate = true;
-    } else if (key == "channels") {
-      // Not value<int64_t>() on a float: toml++ converts it, with undefined behaviour
-      // beyond int64 (the raw reader fuzzer's find).
-      const auto v = value.is_integer() ? value.value<int64_t>() : std::nullopt;
-      if (!v) throw Error(name, "channels must be an integer");
-      if (*v != static_cast<int64_t>(kChannels))
-        throw Error(name, "channels = " + std::to_string(*v) + "; need 4 (X1, X2, Y1, Y2)");
-      s.channels = static_cast<int>(*v);
-    } else if (key == "format") {
-      const auto v = value.value<std::string>();
-      if (!v || *v != "s16le") throw Error(name, "format must be \"s16le\" (interleaved little-endian int16)");
-    } else {
-      throw Error(name, "unknown key '" + std::string(key.str()) + "'");
-    }
+  s.sample_rate_hz = t.Number("sample_rate_hz");
+  if (!(s.sample_rate_hz > 0)) t.Fail("sample_rate_hz", "must be positive");
+  if (const auto channels = t.OptionalInteger("channels")) {
+    if (*channels != static_cast<int64_t>(kChannels))
+      t.Fail("channels", std::to_string(*channels) + "; need 4 (X1, X2, Y1, Y2)");
+    s.channels = static_cast<int>(*channels);
   }
-  if (!have_rate) throw Error(name, "missing key 'sample_rate_hz'");
+  if (const auto format = t.OptionalString("format"); format && *format != "s16le")
+    t.Fail("format", "must be \"s16le\" (interleaved little-endian int16)");
+  t.Finish();
   return s;
 }
 
@@ -77,8 +57,9 @@ RawReader::RawReader(std::unique_ptr<std::istream> in, std::string name, double 
   sample_format_ = "raw int16";
   in_->seekg(0, std::ios::end);
   const std::streamoff end = in_->tellg();
+  in_->clear();
+  if (end < 0) return;  // a pipe: read to its end
   in_->seekg(0, std::ios::beg);
-  if (end < 0) throw Error(name_, "cannot determine the file length");
   const uint64_t bytes = static_cast<uint64_t>(end);
   if (bytes % kFrameBytes != 0)
     throw Error(name_, "truncated raw capture: " + std::to_string(bytes) +
@@ -86,33 +67,52 @@ RawReader::RawReader(std::unique_ptr<std::istream> in, std::string name, double 
   total_frames_ = bytes / kFrameBytes;
 }
 
+double RawSampleRate(const std::string& path, std::optional<double> sample_rate_hz, bool look_for_sidecar) {
+  const std::string sidecar_path = look_for_sidecar ? FindRawSidecar(path) : std::string();
+  std::optional<double> sidecar_rate;
+  if (!sidecar_path.empty()) {
+    std::ifstream s = OpenInputFile(sidecar_path);
+    std::stringstream text;
+    text << s.rdbuf();
+    if (s.bad()) throw Error(sidecar_path, "read error");
+    sidecar_rate = ParseRawSidecar(text.str(), sidecar_path).sample_rate_hz;
+  }
+  if (!sample_rate_hz && !sidecar_rate)
+    throw Error(path, look_for_sidecar ? "raw capture without a sidecar " + path + ".toml; give --sample-rate-hz"
+                                       : "raw capture from a pipe; give --sample-rate-hz");
+  if (sample_rate_hz && sidecar_rate && *sample_rate_hz != *sidecar_rate)
+    throw Error(path, "sample rate " + NumberForMessage(*sample_rate_hz) + " Hz does not match the sidecar's " +
+                          NumberForMessage(*sidecar_rate) + " Hz (" + sidecar_path + ")");
+  return sample_rate_hz ? *sample_rate_hz : *sidecar_rate;
+}
+
 std::unique_ptr<RawReader> RawReader::Open(const std::string& path,
                                            std::optional<double> sample_rate_hz) {
   auto in = std::make_unique<std::ifstream>(path, std::ios::binary);
   if (!*in) throw Error(path, "cannot open file");
-  const std::string sidecar_path = FindRawSidecar(path);
-  std::optional<double> sidecar_rate;
-  if (!sidecar_path.empty()) {
-    std::ifstream s(sidecar_path);
-    std::stringstream text;
-    text << s.rdbuf();
-    sidecar_rate = ParseRawSidecar(text.str(), sidecar_path).sample_rate_hz;
-  }
-  if (!sample_rate_hz && !sidecar_rate)
-    throw Error(path, "raw capture without a sidecar " + path + ".toml; give --sample-rate");
-  if (sample_rate_hz && sidecar_rate && *sample_rate_hz != *sidecar_rate)
-    throw Error(path, "sample rate " + FormatRate(*sample_rate_hz) + " Hz does not match the sidecar's " +
-                          FormatRate(*sidecar_rate) + " Hz (" + sidecar_path + ")");
-  return std::make_unique<RawReader>(std::move(in), path, sample_rate_hz ? *sample_rate_hz : *sidecar_rate);
+  const double rate = RawSampleRate(path, sample_rate_hz, true);
+  return std::make_unique<RawReader>(std::move(in), path, rate);
 }
 
 size_t RawReader::Read(AdcFrame* out, size_t max) {
-  const uint64_t left = total_frames_ - frames_read_;
-  const size_t n = static_cast<size_t>(max < left ? max : left);
-  if (n == 0) return 0;
+  size_t n = max;
+  if (total_frames_) {
+    const uint64_t left = *total_frames_ - frames_read_;
+    n = static_cast<size_t>(max < left ? max : left);
+  }
+  if (n == 0 || at_end_) return 0;
   buffer_.resize(n * kFrameBytes);
-  if (!in_->read(reinterpret_cast<char*>(buffer_.data()), static_cast<std::streamsize>(buffer_.size())))
-    throw Error(name_, "truncated raw capture: read failed at frame " + std::to_string(frames_read_));
+  in_->read(reinterpret_cast<char*>(buffer_.data()), static_cast<std::streamsize>(buffer_.size()));
+  const size_t got = static_cast<size_t>(in_->gcount());
+  if (got < buffer_.size()) {
+    if (total_frames_)
+      throw Error(name_, "truncated raw capture: read failed at frame " + std::to_string(frames_read_ + got / kFrameBytes));
+    at_end_ = true;  // a pipe read to its end
+    if (got % kFrameBytes != 0)
+      throw Error(name_, "truncated raw capture: " + std::to_string(frames_read_ * kFrameBytes + got) +
+                             " bytes is not a whole number of 4-channel int16 frames");
+    n = got / kFrameBytes;
+  }
   const unsigned char* p = buffer_.data();
   for (size_t t = 0; t < n; ++t)
     for (size_t c = 0; c < kChannels; ++c, p += 2) out[t].ch[c] = detail::LeS16(p);

@@ -28,9 +28,10 @@ inline int16_t ShiftToInt16(int32_t v, int shift, uint64_t* clamped) {
   return ClampToInt16(r, clamped);
 }
 
-// Float full scale is +-1.0 = +-32768 LSB (so int16 / 32768 round-trips).
-inline int16_t FloatToInt16(float f, uint64_t* clamped) {
-  const double d = std::round(static_cast<double>(f) * 32768.0);
+// Float (32- or 64-bit; a float converts to double exactly) full scale is
+// +-1.0 = +-32768 LSB (so int16 / 32768 round-trips).
+inline int16_t FloatToInt16(double f, uint64_t* clamped) {
+  const double d = std::round(f * 32768.0);
   // Clamp in double first: a cast of a huge value to int64 is undefined.
   return ClampToInt16(static_cast<int64_t>(d > 65536.0 ? 65536.0 : (d < -65536.0 ? -65536.0 : d)),
                       clamped);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "vlp/common/error.h"
+#include "vlp/common/input_file.h"
 
 namespace vlp {
 namespace {
@@ -27,8 +28,8 @@ std::vector<std::string> SplitLine(const std::string& line) {
 }  // namespace
 
 CsvTable CsvTable::Read(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path, "cannot open file");
+  std::ifstream in = OpenInputFile(path);
+  SkipUtf8Bom(in);
   CsvTable table;
   table.path_ = path;
   std::string line;

@@ -14,15 +14,20 @@ int HexDigit(char c) {
   return -1;
 }
 
-bool ParseHexId(const std::string& s, uint32_t& id) {
-  if (s.empty() || s.size() > 8) return false;
+enum class IdKind { kStandard, kExtended, kBad };
+
+// can-utils' rule (lib.c parse_canframe, candump's output): 3 hex digits are
+// an 11-bit id, 8 are a 29-bit extended id.
+IdKind ParseHexId(const std::string& s, uint32_t& id) {
+  if (s.size() != 3 && s.size() != 8) return IdKind::kBad;
   id = 0;
   for (char c : s) {
     const int d = HexDigit(c);
-    if (d < 0) return false;
+    if (d < 0) return IdKind::kBad;
     id = id * 16 + static_cast<uint32_t>(d);
   }
-  return true;
+  if (s.size() == 3) return id <= 0x7FF ? IdKind::kStandard : IdKind::kBad;
+  return id <= 0x1FFFFFFF ? IdKind::kExtended : IdKind::kBad;
 }
 
 bool ParseHexBytes(const std::string& s, protocol::CanFrame& f, size_t max) {
@@ -39,21 +44,43 @@ bool ParseHexBytes(const std::string& s, protocol::CanFrame& f, size_t max) {
   return true;
 }
 
+// "(1700000000.000100)" -> ns, exactly (no double on the way).
+int64_t TimestampNs(const std::string& w) {
+  const size_t dot = w.find('.');
+  if (w.size() < 3 || w.back() != ')' || dot == std::string::npos) return 0;
+  int64_t seconds = 0, fraction = 0, scale = 1000000000;
+  for (size_t i = 1; i < dot; ++i) {
+    if (!std::isdigit(static_cast<unsigned char>(w[i])) || seconds > 9000000000) return 0;
+    seconds = seconds * 10 + (w[i] - '0');
+  }
+  for (size_t i = dot + 1; i + 1 < w.size() && scale > 1; ++i) {
+    if (!std::isdigit(static_cast<unsigned char>(w[i]))) return 0;
+    scale /= 10;
+    fraction += (w[i] - '0') * scale;
+  }
+  return seconds * 1000000000 + fraction;
+}
+
 }  // namespace
 
-CandumpLine ParseCandumpLine(const std::string& line, protocol::CanFrame& frame) {
+CandumpLine ParseCandumpLine(const std::string& line, protocol::CanFrame& frame, int64_t* time_ns) {
   std::istringstream in(line);
   std::vector<std::string> words;
   for (std::string w; in >> w;) words.push_back(w);
   if (words.empty() || words[0][0] == '#') return CandumpLine::kSkip;
   frame = protocol::CanFrame{};
   size_t i = 0;
-  if (words[0][0] == '(') ++i;  // timestamp
+  if (time_ns != nullptr) *time_ns = 0;
+  if (words[0][0] == '(') {  // timestamp
+    if (time_ns != nullptr) *time_ns = TimestampNs(words[0]);
+    ++i;
+  }
   if (i + 1 >= words.size()) return CandumpLine::kMalformed;
   const std::string& w = words[i + 1];
   const size_t hash = w.find('#');
   if (hash != std::string::npos) {  // log format ID#DATA / ID##FDATA / ID#R
-    if (!ParseHexId(w.substr(0, hash), frame.id)) return CandumpLine::kMalformed;
+    const IdKind id = ParseHexId(w.substr(0, hash), frame.id);
+    if (id == IdKind::kBad) return CandumpLine::kMalformed;
     std::string data = w.substr(hash + 1);
     if (!data.empty() && (data[0] == 'R' || data[0] == 'r')) return CandumpLine::kSkip;
     if (!data.empty() && data[0] == '#') {
@@ -62,10 +89,12 @@ CandumpLine ParseCandumpLine(const std::string& line, protocol::CanFrame& frame)
       data = data.substr(2);
     }
     if (!ParseHexBytes(data, frame, frame.fd ? 64 : 8)) return CandumpLine::kMalformed;
-    return CandumpLine::kFrame;
+    return id == IdKind::kExtended ? CandumpLine::kSkip : CandumpLine::kFrame;
   }
   // Listing format: iface ID [n] bytes...
-  if (i + 2 >= words.size() || !ParseHexId(w, frame.id)) return CandumpLine::kMalformed;
+  if (i + 2 >= words.size()) return CandumpLine::kMalformed;
+  const IdKind id = ParseHexId(w, frame.id);
+  if (id == IdKind::kBad) return CandumpLine::kMalformed;
   const std::string& len = words[i + 2];
   if (len.size() < 3 || len.front() != '[' || len.back() != ']') return CandumpLine::kMalformed;
   const std::string n_text = len.substr(1, len.size() - 2);
@@ -80,7 +109,7 @@ CandumpLine ParseCandumpLine(const std::string& line, protocol::CanFrame& frame)
     data += words[i + 3 + b];
   }
   if (!ParseHexBytes(data, frame, 64)) return CandumpLine::kMalformed;
-  return CandumpLine::kFrame;
+  return id == IdKind::kExtended ? CandumpLine::kSkip : CandumpLine::kFrame;
 }
 
 }  // namespace vlp::decode

@@ -5,46 +5,27 @@
 
 #include "vlp/common/error.h"
 #include "vlp/decode/candump.h"
-#include "vlp/decode/replay_csv.h"
+#include "vlp/decode/window_rows.h"
 #include "vlp/protocol/uart_link.h"
 
 namespace vlp::decode {
 
-ReplayCsvWriter::ReplayCsvWriter(std::string source, std::ostream& out, std::ostream& warn,
-                                 DecodeOptions options)
-    : tracker_("vlp decode", std::move(source), warn), out_(out), options_(options) {}
+DecodedRowWriter::DecodedRowWriter(std::string source, std::ostream& out, std::ostream& warn,
+                                   DecodeOptions options)
+    : tracker_("vlp decode", std::move(source), warn),
+      writer_(out, options.format, rows::kImpactColumns | (options.counters ? rows::kLinkColumns : 0u)) {}
 
-void ReplayCsvWriter::Header() {
-  out_ << kReplayCsvHeader;
-  if (options_.counters)
-    out_ << ",first_sample,clipped_samples,overruns_total,missing_samples,dropped_frames";
-  out_ << '\n';
-}
+void DecodedRowWriter::Header() { writer_.Header(); }
 
-void ReplayCsvWriter::Take(const protocol::DecodedFrame& d, const std::string& where) {
+void DecodedRowWriter::Take(const protocol::DecodedFrame& d, const std::string& where) {
   if (!tracker_.Take(d, where)) return;
-  const protocol::StreamConfig& config = tracker_.config();
-  std::string rows = FormatWindowRows(config, d.window, tracker_.source() + ": " + where);
-  if (options_.counters) {
-    const std::string extra = "," + std::to_string(uint64_t{d.window.window_index} * config.window_samples) +
-                              "," + std::to_string(d.window.clipped_samples) + "," +
-                              std::to_string(d.window.overruns_total) + "," +
-                              std::to_string(d.window.missing_samples) + "," +
-                              std::to_string(d.window.dropped_frames);
-    std::string with;
-    size_t start = 0;
-    for (size_t nl = rows.find('\n'); nl != std::string::npos; nl = rows.find('\n', start)) {
-      with += rows.substr(start, nl - start) + extra + '\n';
-      start = nl + 1;
-    }
-    rows = with;
-  }
-  out_ << rows;
+  for (const rows::ImpactRow& row : WindowRows(tracker_.config(), d.window, tracker_.source() + ": " + where))
+    writer_.Write(row);
 }
 
 DecodeStats DecodeUartStream(std::istream& in, const std::string& source, std::ostream& out,
                              std::ostream& warn, const DecodeOptions& options) {
-  ReplayCsvWriter writer(source, out, warn, options);
+  DecodedRowWriter writer(source, out, warn, options);
   writer.Header();
   protocol::UartDeframer deframer;
   size_t offset = 0;
@@ -71,7 +52,7 @@ DecodeStats DecodeUartStream(std::istream& in, const std::string& source, std::o
 
 DecodeStats DecodeCandumpLog(std::istream& in, const std::string& source, std::ostream& out,
                              std::ostream& warn, const DecodeOptions& options) {
-  ReplayCsvWriter writer(source, out, warn, options);
+  DecodedRowWriter writer(source, out, warn, options);
   writer.Header();
   protocol::CanAssembler assembler(options.can_base);
   std::string line;

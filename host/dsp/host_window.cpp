@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "vlp/reference/impact_reference.h"
+
 namespace vlp::dsp {
 
 HostWindow StartHostWindow(const HostBankConfig& config, uint64_t window_index) {
@@ -20,8 +22,10 @@ HostMeasurement MeasureEmitter(const HostWindow& w, size_t k, double length_x_mm
   const double sum = i[kX1] + i[kX2] + i[kY1] + i[kY2];
   if (sum > 0 && std::isfinite(sum)) {
     m.valid = true;
-    m.x_mm = length_x_mm / 2 * ((i[kX2] + i[kY1]) - (i[kX1] + i[kY2])) / sum;
-    m.y_mm = length_y_mm / 2 * ((i[kX2] + i[kY2]) - (i[kX1] + i[kY1])) / sum;
+    const reference::ImpactMm p = reference::ImpactFromCurrents(i, length_x_mm, length_y_mm);
+    m.x_mm = p.x_mm;
+    m.y_mm = p.y_mm;
+    m.off_psd = std::fabs(p.x_mm) > length_x_mm / 2 || std::fabs(p.y_mm) > length_y_mm / 2;
   }
   auto tone_power = [&](size_t j) {
     double p = 0;

@@ -4,7 +4,7 @@
 # runs the portable path on CPUs without AVX2. Other architectures compile
 # the no-AVX2 file instead (CpuHasAvx2() is false there).
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  set(_vlp_kernels_arch_sources avx2_mix_kernel.cpp avx2_resonator_kernel.cpp avx2_channel_stats.cpp
+  set(_vlp_kernels_arch_sources avx2_mix_kernel.cpp avx2_resonate_rotate_kernel.cpp avx2_front_end.cpp
                                  cpu_features_x86.cpp)
 else()
   set(_vlp_kernels_arch_sources avx2_unavailable.cpp)

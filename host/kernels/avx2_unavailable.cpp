@@ -2,9 +2,9 @@
 // they exist only so the host code that names both bank types links.
 #include <cstdlib>
 
-#include "vlp/kernels/avx2_channel_stats.h"
+#include "vlp/kernels/avx2_front_end.h"
 #include "vlp/kernels/avx2_mix_kernel.h"
-#include "vlp/kernels/avx2_resonator_kernel.h"
+#include "vlp/kernels/avx2_resonate_rotate_kernel.h"
 #include "vlp/kernels/kernel_selection.h"
 
 namespace vlp::kernels {
@@ -13,7 +13,7 @@ bool CpuHasAvx2() { return false; }
 
 demod::DotPair Avx2MixKernel::Mix(const int16_t*, const int16_t*, const int16_t*, size_t) { std::abort(); }
 
-void Avx2ResonatorKernel::Run(const int32_t (*)[kChannels], uint32_t, const int32_t*, int32_t*, int32_t*,
+void Avx2ResonateRotateKernel::Run(const int32_t (*)[kChannels], uint32_t, const int32_t*, int32_t*, int32_t*,
                               size_t) {
   std::abort();
 }

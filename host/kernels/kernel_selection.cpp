@@ -7,23 +7,27 @@
 
 namespace vlp::kernels {
 
-KernelSet SelectKernelSet(const char* request) {
+KernelSelection SelectKernelSet(const char* request) {
   const std::string name = request == nullptr ? "" : request;
-  if (name.empty() || name == "auto") return CpuHasAvx2() ? KernelSet::kAvx2 : KernelSet::kPortable;
-  if (name == "portable") return KernelSet::kPortable;
-  if (name == "avx2") {
-    if (!CpuHasAvx2()) throw Error("VLP_KERNEL", "avx2 requested but this CPU has no AVX2");
-    return KernelSet::kAvx2;
+  if (name.empty() || name == "auto") return CpuHasAvx2() ? KernelSelection::kAvx2 : KernelSelection::kPortable;
+  for (const KernelSelection selection : kAllKernelSelections) {
+    if (name != KernelSetName(selection)) continue;
+    if (!KernelSetAvailable(selection)) throw Error("VLP_KERNEL", name + " requested but this CPU has no AVX2");
+    return selection;
   }
   throw Error("VLP_KERNEL", "unknown kernel set '" + name + "' (use auto, portable or avx2)");
 }
 
-KernelSet KernelSetFromEnvironment() { return SelectKernelSet(std::getenv("VLP_KERNEL")); }
+bool KernelSetAvailable(KernelSelection selection) {
+  return selection == KernelSelection::kPortable || CpuHasAvx2();
+}
 
-const char* KernelSetName(KernelSet set) {
-  switch (set) {
-    case KernelSet::kPortable: return "portable";
-    case KernelSet::kAvx2: return "avx2";
+KernelSelection KernelSetFromEnvironment() { return SelectKernelSet(std::getenv("VLP_KERNEL")); }
+
+const char* KernelSetName(KernelSelection selection) {
+  switch (selection) {
+    case KernelSelection::kPortable: return "portable";
+    case KernelSelection::kAvx2: return "avx2";
   }
   return "unknown";
 }

@@ -6,8 +6,10 @@
 #include <memory>
 #include <string>
 
+#include "vlp/common/cli_options.h"
 #include "vlp/common/command_registry.h"
 #include "vlp/common/error.h"
+#include "vlp/common/output_file.h"
 #include "vlp/live/board_actions.h"
 #include "vlp/live/gpiod_lines.h"
 #include "vlp/live/stop_signal.h"
@@ -36,7 +38,7 @@ void RunSync(const BoardArgs& a) {
   const auto input = vlp::live::OpenGpioRisingEdges(a.chip, a.line);
   vlp::live::StopOnSignal stop;
   std::printf("pulse,t_s,interval_ms\n");
-  std::fflush(stdout);
+  vlp::FlushStdout();  // flushed per line, and a failed write stops the run
   std::chrono::nanoseconds last{0};
   const auto collection = vlp::live::CollectEpochs(
       *input, a.count, std::chrono::milliseconds(static_cast<long>(a.timeout_s * 1000)), &stop.flag(),
@@ -44,7 +46,7 @@ void RunSync(const BoardArgs& a) {
         const double t_s = std::chrono::duration<double>(t).count();
         if (n == 1) std::printf("%zu,%.9f,\n", n, t_s);
         else std::printf("%zu,%.9f,%.6f\n", n, t_s, std::chrono::duration<double, std::milli>(t - last).count());
-        std::fflush(stdout);
+        vlp::FlushStdout();
         last = t;
       });
   const std::string where = a.chip + " line " + std::to_string(a.line);
@@ -63,8 +65,8 @@ void RunSync(const BoardArgs& a) {
 }
 
 void AddLineOptions(CLI::App* sub, BoardArgs& a) {
-  sub->add_option("--chip", a.chip, "GPIO chip: name, /dev path, label or number (default gpiochip0)");
-  sub->add_option("--line", a.line, "line offset on the chip")->required();
+  sub->add_option("--chip", a.chip, "GPIO chip: name, /dev path, label or number");
+  sub->add_option("--line", a.line, "line offset on the chip")->required()->check(vlp::cli::Count());
 }
 
 const vlp::CommandRegistrar kRegistrar("board", [](CLI::App& app) {
@@ -74,15 +76,20 @@ const vlp::CommandRegistrar kRegistrar("board", [](CLI::App& app) {
   auto* reset = board->add_subcommand("reset", "Pulse the MCU reset line");
   AddLineOptions(reset, *args);
   reset->add_flag("--active-low", args->active_low, "the line resets when low (e.g. NRST)");
-  reset->add_option("--pulse-ms", args->pulse_ms, "pulse length (default 10 ms)");
+  reset->add_option("--pulse-ms", args->pulse_ms, "pulse length (ms)")->check(vlp::cli::Count());
   reset->callback([args] { RunReset(*args); });
   auto* sync = board->add_subcommand(
       "sync", "Timestamp the firmware's per-window epoch pulses (rising edges) and measure their period;\n"
               "CSV pulse,t_s,interval_ms on stdout (kernel timestamps), the period on stderr");
   AddLineOptions(sync, *args);
-  sync->add_option("--count", args->count, "stop after N pulses (0: until Ctrl-C or timeout; default 10)");
-  sync->add_option("--timeout-s", args->timeout_s, "give up after this long without an edge (default 2 s)");
-  sync->callback([args] { RunSync(*args); });
+  sync->add_option("--count", args->count, "stop after N pulses (0: until Ctrl-C or timeout)")
+      ->check(vlp::cli::Count());
+  sync->add_option("--timeout-s", args->timeout_s, "give up after this long without an edge (s)")
+      ->check(vlp::cli::Positive());
+  sync->callback([args] {
+    RunSync(*args);
+    vlp::FlushStdout();
+  });
 });
 
 }  // namespace

@@ -1,18 +1,25 @@
 // `vlp live (--can IF | --serial DEV [--baud B] | --candump-file LOG | --uart-file BIN)
 //           --calib calib.toml [--height-mm H | --compute-height] [--yaw-deg Y] [--level]
-//           [--can-base 0x100] [--max-windows N] [--duration S] [--out FILE]`
+//           [--can-base 0x100] [--max-windows N] [--duration-s S] [--out FILE]
+//           [--sync-chip C --sync-line N]`
 #include <CLI/CLI.hpp>
 
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
 
 #include "vlp/calib/calibration_file.h"
+#include "vlp/common/cli_options.h"
 #include "vlp/common/command_registry.h"
 #include "vlp/common/error.h"
+#include "vlp/common/output_file.h"
+#include "vlp/common/warning_cap.h"
 #include "vlp/live/candump_file_source.h"
+#include "vlp/live/epoch_listener.h"
+#ifdef VLP_HAVE_GPIOD
+#include "vlp/live/gpiod_lines.h"
+#endif
 #include "vlp/live/live_pipeline.h"
 #include "vlp/live/live_run.h"
 #include "vlp/live/serial_source.h"
@@ -31,7 +38,20 @@ struct LiveArgs {
   uint32_t can_base = vlp::protocol::kDefaultCanBase;
   size_t max_windows = 0;
   double duration_s = 0.0;
+  std::string sync_chip = "gpiochip0";
+  int sync_line = -1;
 };
+
+// The epoch line, if --sync-line names one.
+std::unique_ptr<vlp::live::EpochListener> OpenEpochs(const LiveArgs& a) {
+  if (a.sync_line < 0) return nullptr;
+#ifdef VLP_HAVE_GPIOD
+  return std::make_unique<vlp::live::EpochListener>(
+      vlp::live::OpenGpioRisingEdges(a.sync_chip, static_cast<unsigned>(a.sync_line)));
+#else
+  throw vlp::Error("--sync-line", "this vlp is built without libgpiod (apt install libgpiod-dev)");
+#endif
+}
 
 std::unique_ptr<vlp::live::FrameSource> OpenSource(const LiveArgs& a) {
   if (!a.can.empty()) return std::make_unique<vlp::live::SocketCanSource>(a.can);
@@ -41,37 +61,58 @@ std::unique_ptr<vlp::live::FrameSource> OpenSource(const LiveArgs& a) {
 }
 
 void RunLiveCommand(const LiveArgs& a) {
-  if (a.duration_s < 0 || !std::isfinite(a.duration_s)) throw vlp::Error("--duration", "must be >= 0 seconds");
+  if (a.duration_s < 0 || !std::isfinite(a.duration_s)) throw vlp::Error("--duration-s", "must be >= 0 seconds");
+  std::vector<std::string> inputs{a.calib};
+  for (const std::string* in : {&a.serial, &a.candump_file, &a.uart_file})
+    if (!in->empty()) inputs.push_back(*in);
+  vlp::OutputFile output(a.out, inputs);
   const vlp::calib::Calibration calibration = vlp::calib::ReadCalibration(a.calib);
   const std::unique_ptr<vlp::live::FrameSource> source = OpenSource(a);
-  std::ofstream file;
-  if (!a.out.empty()) {
-    file.open(a.out);
-    if (!file) throw vlp::Error(a.out, "cannot open for writing");
-  }
-  std::ostream& out = a.out.empty() ? std::cout : file;
+  const std::unique_ptr<vlp::live::EpochListener> epochs = OpenEpochs(a);
+  std::ostream& out = output.stream();
   vlp::live::LiveOptions options;
-  options.locate = vlp::locate::ToLocateOptions(a.flags, calibration);
+  std::vector<std::string> notes;
+  options.locate = vlp::locate::ToLocateOptions(a.flags, calibration, &notes);
+  for (const std::string& n : notes) std::cerr << "vlp live: note: " << n << '\n';
   options.can_base = a.can_base;
   options.joined_mid_stream = source->joins_mid_stream();
   options.max_windows = a.max_windows;
-  vlp::live::LivePipeline pipeline(source->name(), calibration, options, out, std::cerr);
+  options.epochs = epochs.get();
+  vlp::WarningCap warnings(std::cerr, "vlp live: " + source->name());
+  vlp::live::LivePipeline pipeline(source->name(), calibration, options, out, warnings);
   pipeline.Header();
   vlp::live::StopOnSignal stop;
   vlp::live::RunLimits limits;
   limits.duration_s = a.duration_s;
   limits.stop = &stop.flag();
-  const vlp::live::StopReason reason = vlp::live::RunLive(*source, pipeline, limits);
+  std::string failure;
+  const vlp::live::StopReason reason = vlp::live::RunLive(*source, pipeline, limits, &failure);
   out.flush();
-  if (!out) throw vlp::Error(a.out.empty() ? "stdout" : a.out, "write failed");
+  if (!out) throw vlp::Error(output.name(), "write failed");
+  warnings.Summary();
   std::cerr << "vlp live: stopped: " << vlp::live::StopReasonText(reason) << '\n';
   pipeline.WriteSummary(std::cerr);
+  if (epochs) {
+    std::cerr << "vlp live: " << a.sync_chip << " line " << a.sync_line << ": " << epochs->edges_seen()
+              << " epoch edges\n";
+  }
+  if (reason == vlp::live::StopReason::kSourceFailed) {
+    // The fixes before the failure are good: they are kept, and the run fails.
+    if (pipeline.windows_written() > 0) output.Commit();
+    throw vlp::Error(failure);
+  }
   if (pipeline.windows_written() == 0) {
     const size_t waiting = pipeline.stats().frames.before_config;
     throw vlp::Error(source->name(), waiting > 0 ? "no window located: " + std::to_string(waiting) +
                                                        " window reports came before any stream config "
                                                        "(the firmware repeats it every config_every windows)"
                                                  : std::string("no window reports received"));
+  }
+  output.Commit();
+  // As `vlp locate`: a run where no window could be located fails (exit 2);
+  // its lines, each with the reason in `status`, are kept.
+  if (pipeline.stats().fixes == 0) {
+    throw vlp::Error(source->name(), "no window could be located (" + pipeline.stats().first_no_fix + ")");
   }
 }
 
@@ -81,20 +122,26 @@ const vlp::CommandRegistrar kRegistrar("live", [](CLI::App& app) {
       "live",
       "Position the receiver live from the firmware's frames (SocketCAN, serial port, or a recorded\n"
       "candump log / UART capture): one `vlp locate` CSV line per window on stdout, flushed per line;\n"
-      "warnings and a summary on stderr. Stops at end of input, --max-windows, --duration or Ctrl-C.");
+      "warnings and a summary on stderr. Stops at end of input, --max-windows, --duration-s or Ctrl-C.");
   auto* input = sub->add_option_group("input", "where the frames come from (exactly one)");
   input->add_option("--can", args->can, "SocketCAN interface (classic and FD frames), e.g. can0");
   input->add_option("--serial", args->serial, "serial port with the UART stream, e.g. /dev/ttyACM0");
   input->add_option("--candump-file", args->candump_file, "recorded candump log (replay offline)");
   input->add_option("--uart-file", args->uart_file, "recorded UART byte stream (replay offline)");
   input->require_option(1);
-  sub->add_option("--baud", args->baud, "serial baud rate (default 921600)");
+  sub->add_option("--baud", args->baud, "serial baud rate")->check(vlp::cli::Count(1));
   sub->add_option("--calib", args->calib, "calib.toml written by `vlp calibrate`")->required();
   vlp::locate::AddLocateFlags(sub, &args->flags);
-  sub->add_option("--can-base", args->can_base, "CAN ID base (default 0x100)");
-  sub->add_option("--max-windows", args->max_windows, "stop after N windows (0: no limit)");
-  sub->add_option("--duration", args->duration_s, "stop after S seconds (0: no limit)");
+  sub->add_option("--can-base", args->can_base, "CAN ID base (e.g. 0x100)")->check(vlp::cli::Count());
+  sub->add_option("--max-windows", args->max_windows, "stop after N windows (0: no limit)")
+      ->check(vlp::cli::Count());
+  vlp::cli::AddRenamedOption(sub, "--duration-s", "--duration", args->duration_s, "stop after S seconds (0: no limit)",
+                             vlp::cli::NonNegative());
   sub->add_option("--out", args->out, "write the fixes CSV here instead of stdout");
+  sub->add_option("--sync-chip", args->sync_chip, "GPIO chip of the epoch line (default gpiochip0)");
+  sub->add_option("--sync-line", args->sync_line,
+                  "the firmware's epoch line: stamp each fix with its window's capture time from its edges\n"
+                  "(t_host_ns..; without it, from the frames' arrival minus the assumed link latency)");
   sub->callback([args] { RunLiveCommand(*args); });
 });
 

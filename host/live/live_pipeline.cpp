@@ -3,10 +3,10 @@
 #include <vector>
 
 #include "vlp/common/error.h"
-#include "vlp/decode/replay_csv.h"
-#include "vlp/live/fix_csv.h"
-#include "vlp/live/impact_rows.h"
+#include "vlp/decode/window_rows.h"
+#include "vlp/locate/impacts_file.h"
 #include "vlp/locate/locate_file.h"
+#include "vlp/rows/impact_row.h"
 
 namespace vlp::live {
 
@@ -20,13 +20,20 @@ LivePipeline::LivePipeline(std::string source, const calib::Calibration& calibra
       tracker_("vlp live", source_, warn),
       can_(options.can_base) {}
 
-void LivePipeline::Header() { out_ << FixCsvHeader() << std::flush; }
+// `vlp locate`'s columns, then the capture stamp (capture_stamp.h).
+void LivePipeline::Header() {
+  std::string header = locate::FixesCsvHeader();
+  header.insert(header.size() - 1, kCaptureStampColumns);
+  out_ << header << std::flush;
+}
 
-void LivePipeline::TakeCanFrame(const protocol::CanFrame& frame, const std::string& where) {
+void LivePipeline::TakeCanFrame(const protocol::CanFrame& frame, const std::string& where, int64_t arrival_ns) {
+  arrival_ns_ = arrival_ns;
   can_.Feed(frame, [&](const protocol::DecodedFrame& d) { TakeDecoded(d, where); });
 }
 
-void LivePipeline::TakeBytes(const uint8_t* data, size_t n) {
+void LivePipeline::TakeBytes(const uint8_t* data, size_t n, int64_t arrival_ns) {
+  arrival_ns_ = arrival_ns;
   for (size_t i = 0; i < n; ++i, ++byte_offset_) {
     uart_.Feed(&data[i], 1, [&](const protocol::DecodedFrame& d) {
       const bool first = first_packet_;
@@ -43,6 +50,13 @@ void LivePipeline::TakeBytes(const uint8_t* data, size_t n) {
 void LivePipeline::TakeMalformed(const std::string& where) {
   ++stats_.malformed_input;
   warn_ << "vlp live: " << source_ << ": " << where << ": not a CAN frame\n";
+}
+
+void LivePipeline::TakeLostFrames(uint64_t total, const std::string& where) {
+  if (total <= stats_.host_lost_frames) return;
+  warn_ << "vlp live: " << source_ << ": " << where << ": " << total - stats_.host_lost_frames
+        << " frames lost unread (the socket's receive queue was full; raise net.core.rmem_default)\n";
+  stats_.host_lost_frames = total;
 }
 
 void LivePipeline::Finish() {
@@ -88,28 +102,59 @@ void LivePipeline::CheckCounters(const protocol::WindowReport& w, const std::str
 
 void LivePipeline::WriteFix(const protocol::StreamConfig& config, const protocol::WindowReport& w,
                             const std::string& where) {
-  std::vector<decode::ReplayRow> rows;
+  // The frames' integer rows go to locate as they are (no text in between),
+  // the same values `vlp decode | vlp locate` reads back from the CSV.
+  const uint64_t first_sample = uint64_t{w.window_index} * config.window_samples;
+  locate::ImpactWindow window{w.window_index, rows::WindowStartNs(first_sample, config.sample_rate_hz), {}};
   try {
-    rows = decode::WindowRows(config, w, source_ + ": " + where);
+    window.rows = decode::WindowRows(config, w, source_ + ": " + where);
   } catch (const Error& e) {
     // The firmware does not do this; a link that does is warned about, not fatal.
     ++stats_.bad_windows;
     warn_ << "vlp live: " << e.what() << ", window skipped\n";
     return;
   }
+  size_t first = 0;
+  if (locate::FindRepeatedRow(window.rows, &first) < window.rows.size()) {
+    ++stats_.bad_windows;
+    warn_ << "vlp live: " << source_ << ": " << where << ": window " << w.window_index << " reports emitter "
+          << window.rows[first].emitter << " twice, window skipped\n";
+    return;
+  }
+  // The tracker drops a frame received twice; a window number reported again
+  // in another frame (same sequence epoch) would give a second fix of it.
+  if (tracker_.stats().restarts != restarts_seen_) {
+    restarts_seen_ = tracker_.stats().restarts;
+    windows_seen_.clear();
+  }
+  if (!windows_seen_.insert(w.window_index).second) {
+    ++stats_.repeated_windows;
+    warn_ << "vlp live: " << source_ << ": " << where << ": window " << w.window_index
+          << " was already located, skipped\n";
+    return;
+  }
   CheckCounters(w, where);
-  const uint64_t first_sample = uint64_t{w.window_index} * config.window_samples;
-  const locate::ImpactWindow window =
-      ToImpactWindow(w.window_index, static_cast<double>(first_sample) / config.sample_rate_hz, rows);
   std::vector<std::string> notes;
   const std::vector<locate::WindowFix> fixes =
       locate::LocateWindows(calibration_, {window}, options_.locate, &notes);
   for (const std::string& n : notes)
     if (notes_.insert(n).second) warn_ << "vlp live: note: " << n << '\n';
   const locate::WindowFix& fix = fixes.front();
-  if (fix.fix.ok) ++stats_.fixes;
-  else ++stats_.no_fix;
-  out_ << FixCsvLine(fix) << std::flush;
+  if (fix.fix.ok) {
+    ++stats_.fixes;
+  } else {
+    if (stats_.no_fix == 0) stats_.first_no_fix = "window " + std::to_string(fix.window) + ": " + fix.fix.error;
+    ++stats_.no_fix;
+  }
+  std::string line = locate::FixCsvLine(fix);
+  const int64_t window_ns = static_cast<int64_t>(uint64_t{config.window_samples} * 1000000000u / config.sample_rate_hz);
+  const EpochEdges* edges = nullptr;
+  if (options_.epochs != nullptr) {
+    options_.epochs->Drain();
+    edges = &options_.epochs->edges();
+  }
+  line.insert(line.size() - 1, FormatCaptureStamp(StampWindow(edges, arrival_ns_, window_ns)));
+  out_ << line << std::flush;
 }
 
 void LivePipeline::WriteSummary(std::ostream& out) const {
@@ -126,8 +171,11 @@ void LivePipeline::WriteSummary(std::ostream& out) const {
   if (s.malformed_input > 0)
     reasons += (reasons.empty() ? "" : ", ") + std::to_string(s.malformed_input) + " not a frame";
   if (!reasons.empty()) out << " (" << reasons << ")";
-  out << ", " << s.frames.missing_frames << " frames missing (sequence gaps), " << s.frames.before_config
-      << " window reports before a stream config, " << s.bad_windows << " windows with unknown emitters, "
+  out << ", " << s.frames.missing_frames << " frames missing (sequence gaps), " << s.host_lost_frames
+      << " frames lost unread by the host, " << s.frames.duplicates << " duplicate frames, "
+      << s.frames.restarts << " sequence restarts, " << s.frames.before_config
+      << " window reports before a stream config, " << s.bad_windows << " windows with unknown or repeated emitters, "
+      << s.repeated_windows << " repeated windows, "
       << s.overrun_windows << " windows with overrun, " << s.clipped_windows << " windows with clipping, "
       << s.flagged_rows << " flagged emitter rows, " << s.dropped_frames << " frames dropped by the firmware";
   if (s.skipped_bytes > 0) out << ", " << s.skipped_bytes << " bytes of a cut first packet";

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <termios.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -79,6 +80,9 @@ SourceEvent SerialSource::Next(std::chrono::milliseconds timeout, SourceData& da
   if (ready == 0) return SourceEvent::kTimeout;
   const ssize_t n = read(fd_, buffer_, sizeof(buffer_));
   if (n > 0) {
+    timespec now{};
+    clock_gettime(CLOCK_REALTIME, &now);
+    data.arrival_ns = int64_t{now.tv_sec} * 1000000000 + now.tv_nsec;
     data.bytes = buffer_;
     data.size = static_cast<size_t>(n);
     return SourceEvent::kBytes;

@@ -2,6 +2,7 @@
 
 #include <linux/can.h>
 #include <linux/can/raw.h>
+#include <linux/sock_diag.h>
 #include <net/if.h>
 #include <net/if_arp.h>
 #include <poll.h>
@@ -47,6 +48,17 @@ SocketCanSource::SocketCanSource(const std::string& interface) : interface_(inte
                                " up type can bitrate 500000 dbitrate 2000000 fd on)");
   }
   const int on = 1;
+  if (setsockopt(fd_, SOL_SOCKET, SO_RXQ_OVFL, &on, sizeof(on)) != 0) {
+    const std::string why = Why("setsockopt(SO_RXQ_OVFL)");
+    close(fd_);
+    throw Error(interface, "cannot count lost frames (" + why + ")");
+  }
+  // The kernel's receive time of each frame (CLOCK_REALTIME): the fixes' arrival stamp.
+  if (setsockopt(fd_, SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof(on)) != 0) {
+    const std::string why = Why("setsockopt(SO_TIMESTAMPNS)");
+    close(fd_);
+    throw Error(interface, "cannot timestamp frames (" + why + ")");
+  }
   if (setsockopt(fd_, SOL_CAN_RAW, CAN_RAW_FD_FRAMES, &on, sizeof(on)) != 0) {
     const std::string why = Why("setsockopt(CAN_RAW_FD_FRAMES)");
     close(fd_);
@@ -77,10 +89,32 @@ SourceEvent SocketCanSource::Next(std::chrono::milliseconds timeout, SourceData&
     if (ready < 0) throw Error(interface_, Why("poll"));
     if (ready == 0) return SourceEvent::kTimeout;
     canfd_frame raw{};
-    const ssize_t n = read(fd_, &raw, sizeof(raw));
+    iovec iov{&raw, sizeof(raw)};
+    alignas(cmsghdr) char control[CMSG_SPACE(sizeof(uint32_t)) + CMSG_SPACE(sizeof(timespec))];
+    msghdr msg{};
+    msg.msg_iov = &iov;
+    msg.msg_iovlen = 1;
+    msg.msg_control = control;
+    msg.msg_controllen = sizeof(control);
+    const ssize_t n = recvmsg(fd_, &msg, 0);
+    data.arrival_ns = 0;
+    if (n >= 0) {
+      for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
+        if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_RXQ_OVFL) {
+          uint32_t drops = 0;
+          std::memcpy(&drops, CMSG_DATA(c), sizeof(drops));
+          if (drops > drops_) drops_ = drops;
+        } else if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_TIMESTAMPNS) {
+          timespec t{};
+          std::memcpy(&t, CMSG_DATA(c), sizeof(t));
+          data.arrival_ns = int64_t{t.tv_sec} * 1000000000 + t.tv_nsec;
+        }
+      }
+    }
     if (n < 0) {
       if (errno == EINTR || errno == EAGAIN) return SourceEvent::kTimeout;
       if (errno == ENETDOWN) throw Error(interface_, "interface went down");
+      if (errno == ENODEV) throw Error(interface_, "interface was removed");
       throw Error(interface_, Why("read"));
     }
     ++frames_;
@@ -98,6 +132,16 @@ SourceEvent SocketCanSource::Next(std::chrono::milliseconds timeout, SourceData&
     std::memcpy(data.frame.data, raw.data, raw.len);
     return SourceEvent::kCanFrame;
   }
+}
+
+uint64_t SocketCanSource::lost_frames() {
+  // The drops of frames that nothing has followed yet reach no cmsg: ask.
+  uint32_t info[SK_MEMINFO_VARS] = {};
+  socklen_t size = sizeof(info);
+  if (getsockopt(fd_, SOL_SOCKET, SO_MEMINFO, info, &size) == 0 && size > SK_MEMINFO_DROPS * sizeof(uint32_t) &&
+      info[SK_MEMINFO_DROPS] > drops_)
+    drops_ = info[SK_MEMINFO_DROPS];
+  return drops_;
 }
 
 }  // namespace vlp::live

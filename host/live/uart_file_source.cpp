@@ -1,12 +1,12 @@
 #include "vlp/live/uart_file_source.h"
 
 #include "vlp/common/error.h"
+#include "vlp/common/input_file.h"
 
 namespace vlp::live {
 
-UartFileSource::UartFileSource(const std::string& path) : path_(path), in_(path, std::ios::binary) {
-  if (!in_) throw Error(path, "cannot open");
-}
+UartFileSource::UartFileSource(const std::string& path)
+    : path_(path), in_(OpenInputFile(path, std::ios::binary)) {}
 
 SourceEvent UartFileSource::Next(std::chrono::milliseconds, SourceData& data) {
   in_.read(buffer_, sizeof(buffer_));

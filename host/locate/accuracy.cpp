@@ -7,6 +7,7 @@
 
 #include "vlp/common/csv_table.h"
 #include "vlp/common/error.h"
+#include "vlp/common/number_format.h"
 
 namespace vlp::locate {
 namespace {
@@ -116,7 +117,22 @@ std::string FormatAccuracy(const AccuracyReport& r) {
   row("xy", r.xy_mm, "mm");
   row("xyz", r.xyz_mm, "mm");
   row("|yaw|", r.yaw_deg, "deg");
-  return s;
+  return WithoutNegativeZeros(s);
+}
+
+OutputTable AccuracyTable(const AccuracyReport& r) {
+  OutputTable t({{"error", 0}, {"unit", 0}, {"mean", 3}, {"std", 3}, {"max", 3}, {"count", 0}});
+  t.AddField("windows", static_cast<double>(r.windows), 0);
+  t.AddField("positions", static_cast<double>(r.positions), 0);
+  t.AddField("skipped_positions", static_cast<double>(r.skipped_positions), 0);
+  t.AddField("without_fix", static_cast<double>(r.without_fix), 0);
+  auto row = [&](const char* name, const ErrorStats& e, const char* unit) {
+    t.AddRow({name, unit, e.mean, e.std, e.max, static_cast<double>(e.count)});
+  };
+  row("xy", r.xy_mm, "mm");
+  row("xyz", r.xyz_mm, "mm");
+  row("yaw", r.yaw_deg, "deg");
+  return t;
 }
 
 }  // namespace vlp::locate

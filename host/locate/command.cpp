@@ -1,15 +1,17 @@
-// `vlp locate IMPACTS.csv --calib calib.toml [--height-mm H | --compute-height] [--yaw-deg Y] [--out FILE]`
+// `vlp locate IMPACTS.csv --calib calib.toml [--height-mm H | --compute-height] [--yaw-deg Y]
+//  [--psd-length-mm X,Y] [--out FILE]`
+#include <cinttypes>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <iostream>
 #include <memory>
 
 #include "vlp/calib/calibration_file.h"
 #include "vlp/common/command_registry.h"
 #include "vlp/common/error.h"
+#include "vlp/common/output_file.h"
 #include "vlp/locate/locate_file.h"
 #include "vlp/locate/locate_flags.h"
+#include "vlp/rows/impact_row_codec.h"
 
 namespace {
 
@@ -19,10 +21,11 @@ struct LocateArgs {
 };
 
 void Run(const LocateArgs& a) {
+  vlp::OutputFile out(a.out, {a.impacts, a.calib});
   const vlp::calib::Calibration calibration = vlp::calib::ReadCalibration(a.calib);
-  const auto windows = vlp::locate::GroupByWindow(vlp::locate::ReadImpacts(a.impacts));
-  const vlp::locate::LocateOptions options = vlp::locate::ToLocateOptions(a.flags, calibration);
+  const auto windows = vlp::locate::ReadImpactWindows(a.impacts);
   std::vector<std::string> notes;
+  const vlp::locate::LocateOptions options = vlp::locate::ToLocateOptions(a.flags, calibration, &notes);
   const auto fixes = vlp::locate::LocateWindows(calibration, windows, options, &notes);
   for (const auto& n : notes) std::fprintf(stderr, "vlp locate: note: %s\n", n.c_str());
   size_t good = 0;
@@ -35,18 +38,13 @@ void Run(const LocateArgs& a) {
     throw vlp::Error(a.impacts, "no window could be located (window " + std::to_string(first_bad->window) +
                                     ": " + first_bad->fix.error + ")");
   }
-  if (a.out.empty()) {
-    vlp::locate::WriteFixesCsv(std::cout, fixes);
-  } else {
-    std::ofstream out(a.out);
-    if (!out) throw vlp::Error(a.out, "cannot open for writing");
-    vlp::locate::WriteFixesCsv(out, fixes);
-    if (!out) throw vlp::Error(a.out, "write failed");
-  }
+  vlp::locate::WriteFixesCsv(out.stream(), fixes);
+  out.Commit();
   if (first_bad != nullptr) {
-    std::fprintf(stderr, "vlp locate: %zu of %zu windows without a fix (first: window %ld: %s)\n",
+    std::fprintf(stderr, "vlp locate: %zu of %zu windows without a fix (first: window %" PRIu32 ": %s)\n",
                  fixes.size() - good, fixes.size(), first_bad->window, first_bad->fix.error.c_str());
   }
+  vlp::FlushStdout();
 }
 
 const vlp::CommandRegistrar kRegistrar("locate", [](CLI::App& app) {
@@ -58,7 +56,7 @@ const vlp::CommandRegistrar kRegistrar("locate", [](CLI::App& app) {
       "--compute-height); >=3: full pose (or level with --level). Height defaults to plane_z_mm of calib.toml.\n"
       "Output columns: window,t_s,x_mm,y_mm,z_mm,yaw_deg,roll_deg,pitch_deg,emitters_used,\n"
       "residual_um,sigma_x_mm,sigma_y_mm,sigma_z_mm,sigma_yaw_deg,status");
-  sub->add_option("impacts", args->impacts, "IMPACTS.csv written by `vlp replay`")->required();
+  sub->add_option("impacts", args->impacts, "IMPACTS.csv written by `vlp replay` or `vlp decode` (docs/impact-rows.md)")->required();
   sub->add_option("--calib", args->calib, "calib.toml written by `vlp calibrate`")->required();
   vlp::locate::AddLocateFlags(sub, &args->flags);
   sub->add_option("--out", args->out, "output CSV (default: stdout)");

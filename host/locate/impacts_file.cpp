@@ -1,42 +1,47 @@
 #include "vlp/locate/impacts_file.h"
 
 #include <map>
+#include <utility>
 
-#include "vlp/common/csv_table.h"
 #include "vlp/common/error.h"
+#include "vlp/rows/impact_row_codec.h"
 
 namespace vlp::locate {
 
-std::vector<ImpactRow> ReadImpacts(const std::string& path) {
-  const CsvTable table = CsvTable::Read(path);
-  const size_t c_window = table.Column("window"), c_t = table.Column("t_s"),
-               c_emitter = table.Column("emitter"), c_x = table.Column("x_mm"), c_y = table.Column("y_mm"),
-               c_flags = table.Column("flags");
-  std::vector<ImpactRow> rows;
-  rows.reserve(table.num_rows());
-  for (size_t r = 0; r < table.num_rows(); ++r) {
-    ImpactRow row;
-    row.window = table.Integer(r, c_window);
-    row.t_s = table.NumberAllowNan(r, c_t);
-    row.emitter = table.Text(r, c_emitter);
-    row.x_mm = table.NumberAllowNan(r, c_x);  // NaN allowed: flagged or rejected later
-    row.y_mm = table.NumberAllowNan(r, c_y);
-    row.flags = table.Integer(r, c_flags);
-    rows.push_back(row);
-  }
-  if (rows.empty()) throw Error(path, "no data rows");
-  return rows;
-}
-
-std::vector<ImpactWindow> GroupByWindow(const std::vector<ImpactRow>& rows) {
+std::vector<ImpactWindow> GroupByWindow(const std::vector<rows::ImpactRow>& rows) {
   std::vector<ImpactWindow> windows;
-  std::map<long, size_t> index;
+  std::map<uint32_t, size_t> index;
   for (const auto& row : rows) {
     auto [it, inserted] = index.emplace(row.window, windows.size());
-    if (inserted) windows.push_back({row.window, row.t_s, {}});
+    if (inserted) windows.push_back({row.window, row.t_ns, {}});
     windows[it->second].rows.push_back(row);
   }
   return windows;
+}
+
+size_t FindRepeatedRow(const std::vector<rows::ImpactRow>& rows, size_t* first) {
+  std::map<std::pair<uint32_t, uint16_t>, size_t> seen;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const auto [it, inserted] = seen.emplace(std::make_pair(rows[i].window, rows[i].emitter), i);
+    if (!inserted) {
+      *first = it->second;
+      return i;
+    }
+  }
+  return rows.size();
+}
+
+std::vector<ImpactWindow> ReadImpactWindows(const std::string& path) {
+  std::vector<size_t> lines;
+  const std::vector<rows::ImpactRow> rows = rows::ReadImpactRows(path, &lines);
+  size_t first = 0;
+  const size_t repeated = FindRepeatedRow(rows, &first);
+  if (repeated < rows.size()) {
+    throw Error(path, "line " + std::to_string(lines[repeated]) + ": window " + std::to_string(rows[repeated].window) +
+                          ", emitter " + std::to_string(rows[repeated].emitter) + " repeats line " +
+                          std::to_string(lines[first]) + " (one row per window and emitter)");
+  }
+  return GroupByWindow(rows);
 }
 
 }  // namespace vlp::locate

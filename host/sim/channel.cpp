@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "vlp/geometry/angle_units.h"
 #include "vlp/geometry/receiver_model.h"
 #include "vlp/sim/lambertian.h"
 #include "vlp/sim/pin_cushion.h"
@@ -9,7 +10,7 @@
 namespace vlp::sim {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+using vlp::geometry::kRadiansPerDegree;
 
 // Where a world point images on the PSD, its incidence angle and distance.
 bool Image(const Receiver& rx, const geometry::Pose<double>& pose, const std::array<double, 3>& p_world,
@@ -29,7 +30,7 @@ LosGeometry LineOfSight(const Emitter& e, const Receiver& rx, const geometry::Po
   LosGeometry g;
   const std::array<double, 3> to_rx{pose.x_mm - e.position_mm[0], pose.y_mm - e.position_mm[1],
                                     pose.z_mm - e.position_mm[2]};
-  g.irradiance_deg = AngleBetweenRad(e.normal, to_rx) / kDeg;
+  g.irradiance_deg = AngleBetweenRad(e.normal, to_rx) / kRadiansPerDegree;
   double incidence = 0.0, d = 0.0;
   g.visible = Image(rx, pose, e.position_mm, &g.x_mm, &g.y_mm, &incidence, &d);
   if (!g.visible) {
@@ -37,13 +38,13 @@ LosGeometry LineOfSight(const Emitter& e, const Receiver& rx, const geometry::Po
     double p[3];
     geometry::EmitterInPsdFrame(rx.misalignment, pose, e.position_mm.data(), p);
     const double n = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-    g.incidence_deg = std::acos(p[2] / n) / kDeg;
+    g.incidence_deg = std::acos(p[2] / n) / kRadiansPerDegree;
     if (p[2] > 0.0) geometry::ProjectToPsd(rx.intrinsics, rx.misalignment, pose, e.position_mm.data(), &g.x_mm, &g.y_mm);
     return g;
   }
-  g.incidence_deg = incidence / kDeg;
-  const double m = LambertianOrder(e.half_power_angle_deg * kDeg);
-  g.gain = LosGain(m, rx.aperture_area_mm2, d, g.irradiance_deg * kDeg, incidence, M_PI / 2);
+  g.incidence_deg = incidence / kRadiansPerDegree;
+  const double m = LambertianOrder(e.half_power_angle_deg * kRadiansPerDegree);
+  g.gain = LosGain(m, rx.aperture_area_mm2, d, g.irradiance_deg * kRadiansPerDegree, incidence, M_PI / 2);
   return g;
 }
 
@@ -53,7 +54,7 @@ std::vector<Spot> Spots(const Emitter& e, const Receiver& rx, const geometry::Po
   const LosGeometry los = LineOfSight(e, rx, pose);
   if (los.visible && los.gain > 0.0) spots.push_back({los.x_mm, los.y_mm, los.gain * e.power_w});
   if (!wall) return spots;
-  const double m = LambertianOrder(e.half_power_angle_deg * kDeg);
+  const double m = LambertianOrder(e.half_power_angle_deg * kRadiansPerDegree);
   const auto& w = *wall;
   const std::array<double, 3> nu = w.edge_u_mm, nv = w.edge_v_mm;
   std::array<double, 3> normal{nu[1] * nv[2] - nu[2] * nv[1], nu[2] * nv[0] - nu[0] * nv[2],

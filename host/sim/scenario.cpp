@@ -1,285 +1,233 @@
 #include "vlp/sim/scenario.h"
 
-#include <toml++/toml.h>
-
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
 
 #include "vlp/common/error.h"
+#include "vlp/common/toml_reader.h"
+#include "vlp/config/receiver_toml.h"
+#include "vlp/geometry/angle_units.h"
 
 namespace vlp::sim {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+using vlp::geometry::kRadiansPerDegree;
 
-class Reader {
- public:
-  Reader(std::string file, const toml::table& t, std::string where, std::set<std::string> allowed)
-      : file_(std::move(file)), t_(t), where_(std::move(where)) {
-    for (auto&& [k, v] : t) {
-      (void)v;
-      const std::string key(k.str());
-      if (!allowed.count(key)) throw vlp::Error(file_, "unknown key '" + Name(key) + "'");
-    }
-  }
-  std::string Name(const std::string& key) const { return where_.empty() ? key : where_ + "." + key; }
-  bool Has(const std::string& key) const { return t_.contains(key); }
-  double Number(const std::string& key, std::optional<double> fallback = std::nullopt) const {
-    const auto* n = t_.get(key);
-    if (!n) {
-      if (fallback) return *fallback;
-      throw vlp::Error(file_, "missing key '" + Name(key) + "'");
-    }
-    auto v = n->value<double>();
-    if (!v || !std::isfinite(*v)) throw vlp::Error(file_, "key '" + Name(key) + "' must be a finite number");
-    return *v;
-  }
-  long Integer(const std::string& key, std::optional<long> fallback = std::nullopt) const {
-    const auto* n = t_.get(key);
-    if (!n) {
-      if (fallback) return *fallback;
-      throw vlp::Error(file_, "missing key '" + Name(key) + "'");
-    }
-    if (!n->is_integer()) throw vlp::Error(file_, "key '" + Name(key) + "' must be an integer");
-    return static_cast<long>(*n->value<int64_t>());
-  }
-  std::string String(const std::string& key, std::optional<std::string> fallback = std::nullopt) const {
-    const auto* n = t_.get(key);
-    if (!n) {
-      if (fallback) return *fallback;
-      throw vlp::Error(file_, "missing key '" + Name(key) + "'");
-    }
-    if (!n->is_string()) throw vlp::Error(file_, "key '" + Name(key) + "' must be a string");
-    return *n->value<std::string>();
-  }
-  std::array<double, 3> Vec3(const std::string& key, std::optional<std::array<double, 3>> fallback = std::nullopt) const {
-    const auto* n = t_.get(key);
-    if (!n) {
-      if (fallback) return *fallback;
-      throw vlp::Error(file_, "missing key '" + Name(key) + "'");
-    }
-    const auto* a = n->as_array();
-    if (!a || a->size() != 3) throw vlp::Error(file_, "key '" + Name(key) + "' must be an array of 3 numbers");
-    std::array<double, 3> out{};
-    for (size_t i = 0; i < 3; ++i) {
-      auto v = (*a)[i].value<double>();
-      if (!v || !std::isfinite(*v)) throw vlp::Error(file_, "key '" + Name(key) + "' must be an array of 3 numbers");
-      out[i] = *v;
-    }
-    return out;
-  }
-  const toml::table* Table(const std::string& key) const {
-    const auto* n = t_.get(key);
-    if (!n) return nullptr;
-    if (!n->is_table()) throw vlp::Error(file_, "key '" + Name(key) + "' must be a table");
-    return n->as_table();
-  }
-  std::vector<const toml::table*> TableArray(const std::string& key) const {
-    std::vector<const toml::table*> out;
-    const auto* n = t_.get(key);
-    if (!n) return out;
-    const auto* a = n->as_array();
-    if (!a) throw vlp::Error(file_, "key '" + Name(key) + "' must be an array of tables ([[" + key + "]])");
-    for (auto&& e : *a) {
-      if (!e.is_table()) throw vlp::Error(file_, "key '" + Name(key) + "' must be an array of tables");
-      out.push_back(e.as_table());
-    }
-    return out;
-  }
-  const std::string& file() const { return file_; }
-  const toml::table& table() const { return t_; }
-
- private:
-  std::string file_;
-  const toml::table& t_;
-  std::string where_;
-};
-
-void Positive(const std::string& file, const std::string& key, double v) {
-  if (!(v > 0.0)) throw vlp::Error(file, "key '" + key + "' must be > 0");
+std::array<double, 3> Vec3(const TomlTable& t, const char* key) {
+  const auto v = t.Numbers(key, 3);
+  return {v[0], v[1], v[2]};
 }
 
-geometry::Pose<double> ReadPose(const Reader& r) {
-  const auto p = r.Vec3("position_mm");
-  return {p[0], p[1], p[2], r.Number("yaw_deg", 0.0) * kDeg, r.Number("roll_deg", 0.0) * kDeg,
-          r.Number("pitch_deg", 0.0) * kDeg};
+std::array<double, 3> Vec3Or(const TomlTable& t, const char* key, std::array<double, 3> fallback) {
+  return t.Has(key) ? Vec3(t, key) : fallback;
+}
+
+double PositiveOr(const TomlTable& t, const char* key, double fallback) {
+  const double v = t.OptionalNumber(key).value_or(fallback);
+  if (!(v > 0.0)) t.Fail(key, "must be > 0");
+  return v;
+}
+
+double Positive(const TomlTable& t, const char* key) {
+  const double v = t.Number(key);
+  if (!(v > 0.0)) t.Fail(key, "must be > 0");
+  return v;
+}
+
+geometry::Pose<double> ReadPose(const TomlTable& t) {
+  const auto p = Vec3(t, "position_mm");
+  return {p[0], p[1], p[2], t.OptionalNumber("yaw_deg").value_or(0.0) * kRadiansPerDegree,
+          t.OptionalNumber("roll_deg").value_or(0.0) * kRadiansPerDegree, t.OptionalNumber("pitch_deg").value_or(0.0) * kRadiansPerDegree};
 }
 
 }  // namespace
 
-Scenario LoadScenario(const std::string& path) {
-  toml::table root;
-  if (!std::ifstream(path)) throw vlp::Error(path, "cannot open scenario file");
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    throw vlp::Error(path, std::string("TOML syntax error: ") + std::string(e.description()) + " (line " +
-                               std::to_string(e.source().begin.line) + ")");
-  }
+Scenario LoadScenario(const std::string& path) { return ReadScenario(TomlDocument::Load(path)); }
+
+Scenario ReadScenario(const TomlDocument& doc) {
+  const std::string& path = doc.name();
+  const TomlTable top = doc.Root();
   Scenario s;
   s.file = path;
-  const Reader top(path, root, "",
-                   {"sample_rate_hz", "window_samples", "seed", "method", "psd", "lens", "adc", "ambient",
-                    "noise", "wall", "emitter", "pose", "path"});
-  s.sample_rate_hz = top.Number("sample_rate_hz");
-  Positive(path, "sample_rate_hz", s.sample_rate_hz);
-  const long window = top.Integer("window_samples");
-  if (window < 1) throw vlp::Error(path, "key 'window_samples' must be >= 1");
-  s.window_samples = static_cast<size_t>(window);
-  s.seed = static_cast<uint64_t>(top.Integer("seed", 1));
-  s.method = top.String("method", std::string("iq"));
+  s.sample_rate_hz = Positive(top, "sample_rate_hz");
+  s.window_samples = static_cast<size_t>(top.Integer("window_samples", 1));
+  s.seed = static_cast<uint64_t>(top.OptionalInteger("seed").value_or(1));
+  s.method_given = top.Has("method");
+  s.method = top.OptionalString("method").value_or("iq");
 
   Receiver& rx = s.receiver;
-  if (const auto* t = top.Table("psd")) {
-    const Reader r(path, *t, "psd", {"length_x_mm", "length_y_mm", "bandwidth_hz", "responsivity_a_per_w"});
-    rx.psd_length_x_mm = r.Number("length_x_mm", rx.psd_length_x_mm);
-    rx.psd_length_y_mm = r.Number("length_y_mm", rx.psd_length_y_mm);
-    rx.bandwidth_hz = r.Number("bandwidth_hz", rx.bandwidth_hz);
-    rx.responsivity_a_per_w = r.Number("responsivity_a_per_w", rx.responsivity_a_per_w);
-    Positive(path, "psd.length_x_mm", rx.psd_length_x_mm);
-    Positive(path, "psd.length_y_mm", rx.psd_length_y_mm);
+  if (const auto t = top.OptionalTable("psd")) {
+    rx.psd_length_x_mm = PositiveOr(*t, "length_x_mm", rx.psd_length_x_mm);
+    rx.psd_length_y_mm = PositiveOr(*t, "length_y_mm", rx.psd_length_y_mm);
+    rx.bandwidth_hz = t->OptionalNumber("bandwidth_hz").value_or(rx.bandwidth_hz);
+    rx.responsivity_a_per_w = t->OptionalNumber("responsivity_a_per_w").value_or(rx.responsivity_a_per_w);
+    t->Finish();
   }
-  if (const auto* t = top.Table("lens")) {
-    const Reader r(path, *t, "lens",
-                   {"focal_length_mm", "cx_mm", "cy_mm", "k1", "k2", "aperture_area_mm2", "misalignment_deg"});
-    rx.intrinsics.f_mm = r.Number("focal_length_mm", rx.intrinsics.f_mm);
-    rx.intrinsics.cx_mm = r.Number("cx_mm", 0.0);
-    rx.intrinsics.cy_mm = r.Number("cy_mm", 0.0);
-    rx.intrinsics.k1 = r.Number("k1", 0.0);
-    rx.intrinsics.k2 = r.Number("k2", 0.0);
-    rx.aperture_area_mm2 = r.Number("aperture_area_mm2", rx.aperture_area_mm2);
-    const auto m = r.Vec3("misalignment_deg", std::array<double, 3>{0, 0, 0});
-    rx.misalignment = {m[0] * kDeg, m[1] * kDeg, m[2] * kDeg};
-    Positive(path, "lens.focal_length_mm", rx.intrinsics.f_mm);
+  if (const auto t = top.OptionalTable("lens")) {
+    rx.intrinsics.f_mm = PositiveOr(*t, "focal_length_mm", rx.intrinsics.f_mm);
+    rx.intrinsics.cx_mm = t->OptionalNumber("cx_mm").value_or(0.0);
+    rx.intrinsics.cy_mm = t->OptionalNumber("cy_mm").value_or(0.0);
+    rx.intrinsics.k1 = t->OptionalNumber("k1").value_or(0.0);
+    rx.intrinsics.k2 = t->OptionalNumber("k2").value_or(0.0);
+    rx.aperture_area_mm2 = t->OptionalNumber("aperture_area_mm2").value_or(rx.aperture_area_mm2);
+    const auto m = Vec3Or(*t, "misalignment_deg", {0, 0, 0});
+    rx.misalignment = {m[0] * kRadiansPerDegree, m[1] * kRadiansPerDegree, m[2] * kRadiansPerDegree};
+    t->Finish();
   }
-  if (const auto* t = top.Table("adc")) {
-    const Reader r(path, *t, "adc", {"bits", "full_scale_ua"});
-    rx.adc_bits = static_cast<int>(r.Integer("bits", rx.adc_bits));
-    rx.adc_full_scale_ua = r.Number("full_scale_ua", rx.adc_full_scale_ua);
-    if (rx.adc_bits < 1 || rx.adc_bits > 16) throw vlp::Error(path, "key 'adc.bits' must be 1..16");
-    Positive(path, "adc.full_scale_ua", rx.adc_full_scale_ua);
+  if (const auto t = top.OptionalTable("adc")) {
+    rx.adc_bits = static_cast<int>(t->OptionalInteger("bits", 1, 16).value_or(rx.adc_bits));
+    rx.adc_full_scale_ua = PositiveOr(*t, "full_scale_ua", rx.adc_full_scale_ua);
+    t->Finish();
   }
-  if (const auto* t = top.Table("ambient")) {
-    const Reader r(path, *t, "ambient", {"dc_ua", "flicker_depth", "flicker_hz"});
-    rx.ambient_dc_ua = r.Number("dc_ua", 0.0);
-    rx.flicker_depth = r.Number("flicker_depth", 0.0);
-    rx.flicker_hz = r.Number("flicker_hz", 100.0);
+  if (const auto t = top.OptionalTable("ambient")) {
+    rx.ambient_dc_ua = t->OptionalNumber("dc_ua").value_or(0.0);
+    rx.flicker_depth = t->OptionalNumber("flicker_depth").value_or(0.0);
+    rx.flicker_hz = t->OptionalNumber("flicker_hz").value_or(100.0);
+    t->Finish();
   }
-  if (const auto* t = top.Table("noise")) {
-    const Reader r(path, *t, "noise", {"snr_dbhz", "bandwidth_hz", "snr_db", "rms_ua"});
-    const int given = r.Has("snr_dbhz") + r.Has("snr_db") + r.Has("rms_ua");
-    if (given > 1) throw vlp::Error(path, "noise: give only one of snr_dbhz, snr_db, rms_ua");
-    if (r.Has("snr_dbhz")) {
+  if (const auto t = top.OptionalTable("noise")) {
+    const int given = t->Has("snr_dbhz") + t->Has("snr_db") + t->Has("rms_ua");
+    if (given > 1) t->FailTable("give only one of snr_dbhz, snr_db, rms_ua");
+    if (t->Has("snr_dbhz")) {
       s.noise.kind = NoiseKind::kSnrDbHz;
-      s.noise.snr = r.Number("snr_dbhz");
-      s.noise.bandwidth_hz = r.Number("bandwidth_hz", s.sample_rate_hz / 2.0);
-    } else if (r.Has("snr_db")) {
+      s.noise.snr = t->Number("snr_dbhz");
+      s.noise.bandwidth_hz = t->OptionalNumber("bandwidth_hz").value_or(s.sample_rate_hz / 2.0);
+    } else if (t->Has("snr_db")) {
       s.noise.kind = NoiseKind::kSnrDb;
-      s.noise.snr = r.Number("snr_db");
-    } else if (r.Has("rms_ua")) {
+      s.noise.snr = t->Number("snr_db");
+    } else if (t->Has("rms_ua")) {
       s.noise.kind = NoiseKind::kRms;
-      s.noise.rms_ua = r.Number("rms_ua");
+      s.noise.rms_ua = t->Number("rms_ua");
     }
-    if (r.Has("bandwidth_hz") && s.noise.kind != NoiseKind::kSnrDbHz)
-      throw vlp::Error(path, "key 'noise.bandwidth_hz' only goes with noise.snr_dbhz");
+    if (t->Has("bandwidth_hz") && s.noise.kind != NoiseKind::kSnrDbHz)
+      t->Fail("bandwidth_hz", "goes only with snr_dbhz");
+    t->Finish();
   }
-  if (const auto* t = top.Table("wall")) {
-    const Reader r(path, *t, "wall", {"corner_mm", "edge_u_mm", "edge_v_mm", "reflectance", "patches_u", "patches_v"});
+  if (const auto t = top.OptionalTable("wall")) {
     Wall w;
-    w.corner_mm = r.Vec3("corner_mm");
-    w.edge_u_mm = r.Vec3("edge_u_mm");
-    w.edge_v_mm = r.Vec3("edge_v_mm");
-    w.reflectance = r.Number("reflectance", w.reflectance);
-    w.patches_u = static_cast<int>(r.Integer("patches_u", w.patches_u));
-    w.patches_v = static_cast<int>(r.Integer("patches_v", w.patches_v));
-    if (w.patches_u < 1 || w.patches_v < 1) throw vlp::Error(path, "wall: patches_u and patches_v must be >= 1");
+    w.corner_mm = Vec3(*t, "corner_mm");
+    w.edge_u_mm = Vec3(*t, "edge_u_mm");
+    w.edge_v_mm = Vec3(*t, "edge_v_mm");
+    w.reflectance = t->OptionalNumber("reflectance").value_or(w.reflectance);
+    w.patches_u = static_cast<int>(t->OptionalInteger("patches_u", 1, 1 << 20).value_or(w.patches_u));
+    w.patches_v = static_cast<int>(t->OptionalInteger("patches_v", 1, 1 << 20).value_or(w.patches_v));
+    t->Finish();
     s.wall = w;
   }
   const auto emitters = top.TableArray("emitter");
-  if (emitters.empty()) throw vlp::Error(path, "no [[emitter]] given");
+  if (emitters.empty()) top.Fail("emitter", "no [[emitter]] given");
   std::set<int> ids;
-  for (size_t i = 0; i < emitters.size(); ++i) {
-    const std::string where = "emitter[" + std::to_string(i) + "]";
-    const Reader r(path, *emitters[i], where,
-                   {"id", "position_mm", "normal", "half_power_angle_deg", "power_w", "modulation_depth",
-                    "modulation", "frequency_hz", "kasami_bits", "kasami_index", "clock_ppm", "jitter_ns",
-                    "delay_s", "harmonics"});
+  for (const TomlTable& t : emitters) {
     Emitter e;
-    e.id = static_cast<int>(r.Integer("id"));
-    if (!ids.insert(e.id).second) throw vlp::Error(path, where + ": duplicate emitter id " + std::to_string(e.id));
-    e.position_mm = r.Vec3("position_mm");
-    e.normal = r.Vec3("normal", e.normal);
-    e.half_power_angle_deg = r.Number("half_power_angle_deg", e.half_power_angle_deg);
+    e.id = static_cast<int>(t.Integer("id", INT32_MIN, INT32_MAX));
+    if (!ids.insert(e.id).second) t.Fail("id", "duplicate emitter id " + std::to_string(e.id));
+    e.position_mm = Vec3(t, "position_mm");
+    e.normal = Vec3Or(t, "normal", e.normal);
+    e.half_power_angle_deg = t.OptionalNumber("half_power_angle_deg").value_or(e.half_power_angle_deg);
     if (!(e.half_power_angle_deg > 0.0 && e.half_power_angle_deg < 90.0))
-      throw vlp::Error(path, "key '" + where + ".half_power_angle_deg' must be in (0, 90)");
-    e.power_w = r.Number("power_w", e.power_w);
-    e.modulation_depth = r.Number("modulation_depth", e.modulation_depth);
-    const std::string mod = r.String("modulation", std::string("sine"));
-    if (mod == "sine") {
-      e.modulation = Modulation::kSine;
-    } else if (mod == "kasami") {
-      e.modulation = Modulation::kKasami;
-    } else {
-      throw vlp::Error(path, "key '" + where + ".modulation' must be \"sine\" or \"kasami\"");
+      t.Fail("half_power_angle_deg", "must be in (0, 90)");
+    e.power_w = t.OptionalNumber("power_w").value_or(e.power_w);
+    e.modulation_depth = t.OptionalNumber("modulation_depth").value_or(e.modulation_depth);
+    e.modulation = t.OptionalChoice<Modulation>("modulation", {{"sine", Modulation::kSine}, {"kasami", Modulation::kKasami}})
+                       .value_or(Modulation::kSine);
+    e.frequency_hz = Positive(t, "frequency_hz");
+    e.kasami_bits = static_cast<int>(t.OptionalInteger("kasami_bits", INT32_MIN, INT32_MAX).value_or(e.kasami_bits));
+    e.kasami_index = static_cast<int>(t.OptionalInteger("kasami_index", INT32_MIN, INT32_MAX).value_or(e.kasami_index));
+    e.clock_ppm = t.OptionalNumber("clock_ppm").value_or(0.0);
+    e.jitter_rms_s = t.OptionalNumber("jitter_ns").value_or(0.0) * 1e-9;
+    e.delay_s = t.OptionalNumber("delay_s").value_or(0.0);
+    for (const auto& h : t.NumberRows("harmonics", 2)) {
+      if (h[0] != std::floor(h[0]) || std::fabs(h[0]) > 1e6)
+        t.Fail("harmonics", "must be an array of [order, relative_amplitude] with a whole order");
+      e.harmonics.push_back({static_cast<int>(h[0]), h[1]});
     }
-    e.frequency_hz = r.Number("frequency_hz");
-    Positive(path, where + ".frequency_hz", e.frequency_hz);
-    e.kasami_bits = static_cast<int>(r.Integer("kasami_bits", e.kasami_bits));
-    e.kasami_index = static_cast<int>(r.Integer("kasami_index", e.kasami_index));
-    e.clock_ppm = r.Number("clock_ppm", 0.0);
-    e.jitter_rms_s = r.Number("jitter_ns", 0.0) * 1e-9;
-    e.delay_s = r.Number("delay_s", 0.0);
-    if (const auto* n = r.table().get("harmonics")) {
-      const auto* a = n->as_array();
-      if (!a) throw vlp::Error(path, "key '" + where + ".harmonics' must be an array of [order, relative_amplitude]");
-      for (auto&& h : *a) {
-        const auto* pair = h.as_array();
-        if (!pair || pair->size() != 2 || !(*pair)[0].is_integer() || !(*pair)[1].value<double>())
-          throw vlp::Error(path, "key '" + where + ".harmonics' must be an array of [order, relative_amplitude]");
-        e.harmonics.push_back({static_cast<int>(*(*pair)[0].value<int64_t>()), *(*pair)[1].value<double>()});
-      }
-    }
+    t.Finish();
     s.emitters.push_back(e);
   }
-  for (const auto* t : top.TableArray("pose")) {
-    const Reader r(path, *t, "pose", {"position_mm", "yaw_deg", "roll_deg", "pitch_deg", "windows"});
+  for (const TomlTable& t : top.TableArray("pose")) {
     HeldPose h;
-    h.pose = ReadPose(r);
-    h.windows = static_cast<int>(r.Integer("windows", 1));
-    if (h.windows < 1) throw vlp::Error(path, "key 'pose.windows' must be >= 1");
+    h.pose = ReadPose(t);
+    h.windows = static_cast<int>(t.OptionalInteger("windows", 1, INT32_MAX).value_or(1));
+    t.Finish();
     s.poses.push_back(h);
   }
-  if (const auto* t = top.Table("path")) {
-    const Reader r(path, *t, "path",
-                   {"kind", "from_mm", "to_mm", "centre_mm", "radius_mm", "duration_s", "speed_mm_s", "yaw_deg",
-                    "roll_deg", "pitch_deg"});
+  if (const auto t = top.OptionalTable("path")) {
     Path p;
-    const std::string kind = r.String("kind");
-    p.speed_mm_s = r.Number("speed_mm_s");
-    Positive(path, "path.speed_mm_s", p.speed_mm_s);
-    p.yaw_rad = r.Number("yaw_deg", 0.0) * kDeg;
-    p.roll_rad = r.Number("roll_deg", 0.0) * kDeg;
-    p.pitch_rad = r.Number("pitch_deg", 0.0) * kDeg;
-    if (kind == "line") {
-      p.kind = Path::Kind::kLine;
-      p.from_mm = r.Vec3("from_mm");
-      p.to_mm = r.Vec3("to_mm");
-    } else if (kind == "circle") {
-      p.kind = Path::Kind::kCircle;
-      p.centre_mm = r.Vec3("centre_mm");
-      p.radius_mm = r.Number("radius_mm");
-      p.duration_s = r.Number("duration_s");
-      Positive(path, "path.radius_mm", p.radius_mm);
-      Positive(path, "path.duration_s", p.duration_s);
+    const Path::Kind kind = t->Choice<Path::Kind>("kind", {{"line", Path::Kind::kLine}, {"circle", Path::Kind::kCircle}});
+    p.kind = kind;
+    p.speed_mm_s = Positive(*t, "speed_mm_s");
+    p.yaw_rad = t->OptionalNumber("yaw_deg").value_or(0.0) * kRadiansPerDegree;
+    p.roll_rad = t->OptionalNumber("roll_deg").value_or(0.0) * kRadiansPerDegree;
+    p.pitch_rad = t->OptionalNumber("pitch_deg").value_or(0.0) * kRadiansPerDegree;
+    if (kind == Path::Kind::kLine) {
+      p.from_mm = Vec3(*t, "from_mm");
+      p.to_mm = Vec3(*t, "to_mm");
     } else {
-      throw vlp::Error(path, "key 'path.kind' must be \"line\" or \"circle\"");
+      p.centre_mm = Vec3(*t, "centre_mm");
+      p.radius_mm = Positive(*t, "radius_mm");
+      p.duration_s = Positive(*t, "duration_s");
     }
+    t->Finish();
     s.path = p;
   }
+  top.Finish();
   if (s.poses.empty() == !s.path.has_value())
     throw vlp::Error(path, "give the receiver motion as either [[pose]] entries or one [path]");
+  ReceiverParamsOf(s);  // refuse now what receiver.toml could not hold
   return s;
+}
+
+config::ReceiverParams ReceiverParamsOf(const Scenario& s) {
+  const std::string& file = s.file;
+  config::ReceiverParams p;
+  if (!(s.sample_rate_hz >= 1 && s.sample_rate_hz <= 4294967295.0 && s.sample_rate_hz == std::floor(s.sample_rate_hz)))
+    throw vlp::Error(file, "sample_rate_hz = " + std::to_string(s.sample_rate_hz) +
+                               " is not a whole number of Hz (the WAV header and receiver.toml hold whole Hz)");
+  p.sample_rate_hz = static_cast<uint32_t>(s.sample_rate_hz);
+  p.window_samples = static_cast<uint32_t>(std::min<size_t>(s.window_samples, demod::kMaxWindowSamples + 1));
+  bool known = false;
+  for (size_t m = 0; m < config::kMethodCount; ++m) {
+    if (s.method == config::MethodName(static_cast<config::Method>(m))) {
+      p.method = static_cast<config::Method>(m);
+      known = true;
+    }
+  }
+  if (!known) throw vlp::Error(file, "method '" + s.method + "' is not one of iq, goertzel, fft, bpf, cdma");
+  size_t kasami = 0;
+  for (const Emitter& e : s.emitters) kasami += e.modulation == Modulation::kKasami;
+  if (kasami > 0 && kasami < s.emitters.size())
+    throw vlp::Error(file, "sine and kasami emitters mixed: one receiver method cannot take both");
+  if (kasami > 0) {
+    if (!s.method_given) p.method = config::Method::kCdma;
+    if (p.method != config::Method::kCdma)
+      throw vlp::Error(file, "kasami emitters need method = \"cdma\" (not \"" + s.method + "\")");
+    p.kasami_bits = static_cast<uint8_t>(std::clamp(s.emitters[0].kasami_bits, 0, 255));
+    for (const Emitter& e : s.emitters)
+      if (e.kasami_bits != s.emitters[0].kasami_bits)
+        throw vlp::Error(file, "kasami emitters with different kasami_bits: one receiver takes one code length");
+  } else if (p.method == config::Method::kCdma) {
+    throw vlp::Error(file, "method = \"cdma\" needs kasami emitters (modulation = \"kasami\")");
+  }
+  // Nearest nm (docs/receiver-toml.md).
+  p.psd_x_nm = static_cast<uint32_t>(std::llround(std::min(s.receiver.psd_length_x_mm, 1e4) * 1e6));
+  p.psd_y_nm = static_cast<uint32_t>(std::llround(std::min(s.receiver.psd_length_y_mm, 1e4) * 1e6));
+  if (s.emitters.size() > demod::kMaxEmitters)
+    throw vlp::Error(file, std::to_string(s.emitters.size()) + " emitters; the receiver takes at most 8");
+  for (const Emitter& e : s.emitters) {
+    if (e.id < 0 || e.id > 65535) throw vlp::Error(file, "emitter id " + std::to_string(e.id) + " is outside 0..65535");
+    const double mhz = std::round(e.frequency_hz * 1000);
+    if (!(mhz >= 1 && mhz <= config::kMaxFrequencyMhz && mhz / 1000 == e.frequency_hz))
+      throw vlp::Error(file, "emitter " + std::to_string(e.id) + ": frequency_hz is not a whole number of mHz "
+                             "in 0.001..4294967.295 (receiver.toml's unit)");
+    config::EmitterParams& out = p.emitter[p.num_emitters++];
+    out.id = static_cast<uint16_t>(e.id);
+    out.frequency_mhz = static_cast<uint32_t>(mhz);
+    if (kasami > 0) out.kasami_index = static_cast<uint16_t>(std::clamp(e.kasami_index, 0, 65535));
+  }
+  config::CheckParams(p, file);
+  return p;
 }
 
 std::vector<geometry::Pose<double>> WindowPoses(const Scenario& s) {

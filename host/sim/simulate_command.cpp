@@ -8,6 +8,8 @@
 #include "vlp/capture/wav_writer.h"
 #include "vlp/common/command_registry.h"
 #include "vlp/common/error.h"
+#include "vlp/common/output_file.h"
+#include "vlp/common/progress.h"
 #include "vlp/sim/simulator.h"
 
 namespace {
@@ -28,16 +30,33 @@ const vlp::CommandRegistrar kRegistrar("simulate", [](CLI::App& app) {
     std::filesystem::create_directories(opt->out_dir, ec);
     if (ec) throw vlp::Error(opt->out_dir, "cannot create directory: " + ec.message());
     const std::filesystem::path dir(opt->out_dir);
+    // All three opened (and checked) before the simulation, committed after it.
+    vlp::OutputFile wav_file((dir / "capture.wav").string(), {opt->scenario});
+    vlp::OutputFile truth_file((dir / "truth.csv").string(), {opt->scenario});
+    vlp::OutputFile receiver_file((dir / "receiver.toml").string(), {opt->scenario});
     std::vector<vlp::sim::TruthRow> truth;
-    vlp::capture::WavWriter wav((dir / "capture.wav").string(), static_cast<uint32_t>(s.sample_rate_hz), 4);
+    vlp::capture::WavWriter wav(wav_file.stream(), wav_file.name(), static_cast<uint32_t>(s.sample_rate_hz), 4);
+    vlp::Progress progress("simulate", vlp::sim::WindowPoses(s).size(), "windows");
+    uint64_t frames_written = 0;
     const auto summary = vlp::sim::Simulate(
-        s, [&](const int16_t* x, size_t frames) { wav.Write(x, frames); }, &truth);
+        s,
+        [&](const int16_t* x, size_t frames) {
+          wav.Write(x, frames);
+          frames_written += frames;
+          progress.Update(static_cast<size_t>(frames_written / s.window_samples));
+        },
+        &truth);
+    progress.Finish();
     wav.Close();
-    vlp::sim::WriteTruthCsv((dir / "truth.csv").string(), truth);
-    vlp::sim::WriteReceiverToml((dir / "receiver.toml").string(), s);
+    vlp::sim::WriteTruthCsv(truth_file.stream(), truth);
+    vlp::sim::WriteReceiverToml(receiver_file.stream(), s);
+    wav_file.Commit();
+    truth_file.Commit();
+    receiver_file.Commit();
     std::printf("simulated %ld windows (%llu frames), %llu samples clipped -> %s\n", summary.windows,
                 static_cast<unsigned long long>(summary.frames),
                 static_cast<unsigned long long>(summary.clipped_samples), opt->out_dir.c_str());
+    vlp::FlushStdout();
   });
 });
 

@@ -1,11 +1,13 @@
 #include "vlp/sim/simulator.h"
 
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <limits>
 
 #include "vlp/common/error.h"
+#include "vlp/common/number_format.h"
+#include "vlp/geometry/angle_units.h"
+#include "vlp/config/receiver_toml.h"
 #include "vlp/sim/adc.h"
 #include "vlp/sim/first_order_filter.h"
 #include "vlp/sim/gaussian_noise.h"
@@ -106,53 +108,20 @@ SimulationSummary Simulate(const Scenario& s,
   return summary;
 }
 
-void WriteTruthCsv(const std::string& path, const std::vector<TruthRow>& rows) {
-  std::ofstream f(path);
-  if (!f) throw vlp::Error(path, "cannot open for writing");
+void WriteTruthCsv(std::ostream& f, const std::vector<TruthRow>& rows) {
   f.precision(10);
   f << "window,t_s,emitter,true_x_mm,true_y_mm,incidence_deg,irradiance_deg,rx_x_mm,rx_y_mm,rx_z_mm,"
        "rx_yaw_deg,rx_roll_deg,rx_pitch_deg\n";
-  const double deg = 180.0 / M_PI;
+  const double deg = geometry::kDegreesPerRadian;
+  const auto z = NoNegativeZero;
   for (const auto& r : rows) {
-    f << r.window << ',' << r.t_s << ',' << r.emitter << ',' << r.true_x_mm << ',' << r.true_y_mm << ','
-      << r.incidence_deg << ',' << r.irradiance_deg << ',' << r.pose.x_mm << ',' << r.pose.y_mm << ','
-      << r.pose.z_mm << ',' << r.pose.yaw_rad * deg << ',' << r.pose.roll_rad * deg << ','
-      << r.pose.pitch_rad * deg << '\n';
+    f << r.window << ',' << z(r.t_s) << ',' << r.emitter << ',' << z(r.true_x_mm) << ',' << z(r.true_y_mm) << ','
+      << z(r.incidence_deg) << ',' << z(r.irradiance_deg) << ',' << z(r.pose.x_mm) << ',' << z(r.pose.y_mm) << ','
+      << z(r.pose.z_mm) << ',' << z(r.pose.yaw_rad * deg) << ',' << z(r.pose.roll_rad * deg) << ','
+      << z(r.pose.pitch_rad * deg) << '\n';
   }
-  if (!f) throw vlp::Error(path, "write failed");
 }
 
-namespace {
-// A TOML float literal (always with a '.' or exponent).
-std::string TomlFloat(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.12g", v);
-  std::string out(buf);
-  if (out.find_first_of(".eEn") == std::string::npos) out += ".0";
-  return out;
-}
-}  // namespace
-
-void WriteReceiverToml(const std::string& path, const Scenario& s) {
-  std::ofstream f(path);
-  if (!f) throw vlp::Error(path, "cannot open for writing");
-  f.precision(12);
-  f << "sample_rate_hz = " << static_cast<long>(std::lround(s.sample_rate_hz)) << '\n';
-  f << "window_samples = " << s.window_samples << '\n';
-  f << "method = \"" << s.method << "\"\n";
-  f << "[psd]\n";
-  f << "length_x_mm = " << TomlFloat(s.receiver.psd_length_x_mm) << '\n';
-  f << "length_y_mm = " << TomlFloat(s.receiver.psd_length_y_mm) << '\n';
-  for (const auto& e : s.emitters) {
-    f << "[[emitter]]\n";
-    f << "id = " << e.id << '\n';
-    f << "frequency_hz = " << e.frequency_hz << '\n';
-    if (e.modulation == Modulation::kKasami) {
-      f << "kasami_bits = " << e.kasami_bits << '\n';
-      f << "kasami_index = " << e.kasami_index << '\n';
-    }
-  }
-  if (!f) throw vlp::Error(path, "write failed");
-}
+void WriteReceiverToml(std::ostream& f, const Scenario& s) { f << config::ReceiverTomlText(ReceiverParamsOf(s)); }
 
 }  // namespace vlp::sim

@@ -5,7 +5,8 @@ field for field.
 
   fw_case.py --tools DIR --work DIR --capture "FS FRAMES SEED TONE..."
              --config "key=value ..." (--host BIN | --qemu ELF)
-             [--vlp BIN] --expect same|overrun|dropped [--candump]
+             [--vlp BIN] --expect same|overrun|dropped
+             [--candump [--dbc vlp.dbc --dbc-python .venv/bin/python]]
 
 --tools holds make_capture, reference_replay and vlp-decode (host programs).
 If --vlp names a `vlp` with the replay subcommand, its output is the
@@ -49,9 +50,9 @@ def same_fields(a, b):
 def reference(args, capture, config_words):
     out = os.path.join(args.work, "reference.csv")
     if args.vlp and subprocess.run([args.vlp, "replay", "--help"], capture_output=True).returncode == 0:
+        # The firmware's own words, converted by the one schema (vlp config).
         toml = os.path.join(args.work, "receiver.toml")
-        with open(toml, "w") as f:
-            f.write(to_toml(config_words))
+        run([args.vlp, "config", "--from-words"] + config_words + ["--out", toml])
         r = run([args.vlp, "replay", capture, "--config", toml])
         print("reference: vlp replay")
     else:
@@ -84,24 +85,6 @@ def check_clipped(capture, bits, n, fw):
     print("PASS: clipped_samples of %d windows equal a direct count (%d in all)" % (len(by_window), total))
 
 
-def to_toml(words):
-    kv = dict(w.split("=", 1) for w in words if not w.startswith("emitter="))
-    lines = ["sample_rate_hz = %s" % kv.get("fs", "1000000"),
-             "window_samples = %s" % kv.get("window", "10000"),
-             'method = "%s"' % kv.get("method", "iq"),
-             "window_taper = %s" % kv.get("taper", "0.1")]
-    lines += ["[psd]"]
-    psd = kv.get("psd_mm", "9.0")
-    lines += ["length_x_mm = %s" % kv.get("psd_x_mm", psd), "length_y_mm = %s" % kv.get("psd_y_mm", psd)]
-    if "adc_bits" in kv:
-        lines += ["[adc]", "bits = %s" % kv["adc_bits"]]
-    for w in words:
-        if w.startswith("emitter="):
-            i, f = w[len("emitter="):].split(":")
-            lines += ["[[emitter]]", "id = %s" % i, "frequency_hz = %s" % f]
-    return "\n".join(lines) + "\n"
-
-
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("--tools", required=True)
@@ -114,8 +97,11 @@ def main():
     p.add_argument("--expect", choices=["same", "overrun", "dropped"], required=True)
     p.add_argument("--clip-bits", type=int, help="check every window's clipped_samples against a count of the "
                    "capture's channel-samples at or beyond the rails of this ADC width (and that some are)")
+    p.add_argument("--low-signal-mixed", action="store_true", help="check that some rows, not all, carry the "
+                   "low_signal flag (2): the thresholds of the config words are applied and can fail the case")
     p.add_argument("--candump", action="store_true")
-    p.add_argument("--dbc", help="firmware/can/vlp.dbc: decode the candump log with it too")
+    p.add_argument("--dbc", help="firmware/can/vlp.dbc: decode the candump log with it too (cantools, strict)")
+    p.add_argument("--dbc-python", help="the python with cantools and python-can (the project's .venv)")
     args = p.parse_args()
     os.makedirs(args.work, exist_ok=True)
     capture = os.path.join(args.work, "capture.wav")
@@ -144,7 +130,12 @@ def main():
     can_rows = None
     if args.candump:
         can_csv = os.path.join(args.work, "candump.csv")
-        run([os.path.join(args.tools, "vlp-decode"), "decode", "--candump", uart + ".candump", "--counters", "--out", can_csv])
+        c = run([os.path.join(args.tools, "vlp-decode"), "decode", "--candump", uart + ".candump", "--counters",
+                 "--out", can_csv])
+        # The CAN link has room for every frame: a gap or duplicate reported is a decoder bug
+        # (issue 13 bug 1: classic configs counted as sequence 0).
+        if c.stderr.strip():
+            sys.exit("FAIL: the candump decode warns on a complete log:\n" + c.stderr[-2000:])
         can_rows = read_csv(can_csv)
 
     if not ref:
@@ -163,10 +154,17 @@ def main():
             sys.exit("FAIL: %d rows differ; first %s:\n ref %s\n fw  %s" % (len(bad), k, ref_by_key[k], fw_by_key.get(k)))
         if int(last["overruns_total"]) != 0 or int(last["dropped_frames"]) != 0:
             sys.exit("FAIL: unexpected overruns/drops: %s" % last)
+        if args.low_signal_mixed:
+            low = sum(1 for r in fw if int(r["flags"]) & 2)
+            if low == 0 or low == len(fw):
+                sys.exit("FAIL: %d of %d rows flagged low_signal: the thresholds decide nothing" % (low, len(fw)))
+            print("PASS: %d of %d rows flagged low_signal, as the reference" % (low, len(fw)))
         if args.clip_bits:
             window = int(dict(w.split("=", 1) for w in config_words if "=" in w).get("window", "10000"))
             check_clipped(capture, args.clip_bits, window, fw)
         print("PASS: %d rows (%d windows) equal field for field" % (len(fw), len({k[0] for k in fw_by_key})))
+        same_bytes(args, uart, os.path.join(args.work, "reference.csv"))
+        check_can(args, can_rows, ref, os.path.join(args.work, "reference.csv"), uart, config_words)
         return
     # Overrun / dropped: rows untouched by the fault still equal the reference.
     untouched = [r for r in fw if int(r["missing_samples"]) == 0 and not int(r["flags"]) & 4]
@@ -190,19 +188,39 @@ def main():
             sys.exit("FAIL: decode did not report the sequence gaps: %s" % d.stderr)
         print("PASS: dropped_frames=%s counted, %d of %d rows arrived, all equal the reference"
               % (last["dropped_frames"], len(fw), len(ref)))
-    if can_rows is not None:
-        # The CAN link had room for everything: all windows, field for field.
-        if len(can_rows) != len(ref) or any(not same_fields(a, b) for a, b in zip(can_rows, ref)):
-            sys.exit("FAIL: the candump decode differs from the reference")
-        print("PASS: candump decode: %d rows equal the reference field for field" % len(can_rows))
-        if args.dbc:
-            sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-            import dbc_check
-            n = dbc_check.check(args.dbc, uart + ".candump", ref)
-            if n != len(ref):
-                sys.exit("FAIL: the DBC decoded %d of %d emitter rows" % (n, len(ref)))
-            print("PASS: %s decodes all %d emitter rows of the candump log like the CSV" % (os.path.basename(args.dbc), n))
+    if args.expect == "overrun":
+        check_can(args, can_rows, fw, decoded, uart, config_words)  # CAN carries what the UART carried
+    else:
+        check_can(args, can_rows, ref, os.path.join(args.work, "reference.csv"), uart, config_words)
 
+
+def same_bytes(args, uart, reference_csv):
+    """`vlp decode` of the firmware's frames prints replay's bytes: the same columns, the same text
+    (one impact-row codec, docs/impact-rows.md), for the UART stream and the candump log."""
+    with open(reference_csv, "rb") as f:
+        want = f.read()
+    streams = [[uart]] + ([["--candump", uart + ".candump"]] if args.candump else [])
+    for stream in streams:
+        got = subprocess.run([os.path.join(args.tools, "vlp-decode"), "decode"] + stream, capture_output=True)
+        if got.returncode != 0 or got.stdout != want:
+            sys.exit("FAIL: `vlp decode %s` does not print the reference's bytes (exit %d; %d vs %d bytes)"
+                     % (" ".join(stream), got.returncode, len(got.stdout), len(want)))
+    print("PASS: vlp decode of %s prints the reference's %d bytes" % (" and ".join(s[-1] for s in streams), len(want)))
+
+
+def check_can(args, can_rows, want, want_csv, uart, config_words):
+    """The candump log decodes (vlp decode --candump, and cantools with the DBC) to `want`."""
+    if can_rows is None:
+        return
+    if len(can_rows) != len(want) or any(not same_fields(a, b) for a, b in zip(can_rows, want)):
+        sys.exit("FAIL: the candump decode differs from %s" % os.path.basename(want_csv))
+    print("PASS: candump decode: %d rows equal %s field for field" % (len(can_rows), os.path.basename(want_csv)))
+    if args.dbc:
+        kv = dict(w.split("=", 1) for w in config_words if "=" in w)
+        r = run([args.dbc_python or sys.executable, os.path.join(os.path.dirname(os.path.abspath(__file__)), "dbc_check.py"),
+                 args.dbc, uart + ".candump", want_csv, "--window-samples", kv.get("window", "10000"),
+                 "--sample-rate", kv.get("fs", "1000000")])
+        print(r.stdout.strip())
 
 if __name__ == "__main__":
     main()

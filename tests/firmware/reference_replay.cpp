@@ -1,17 +1,19 @@
 // What `vlp replay` does for method iq|goertzel, for as long as host/replay is
 // not built: Receiver<Bank>::Process over the whole capture (no ring, no
-// protocol), printed as the replay CSV.
+// protocol), printed as the impact rows `vlp replay` prints (host/rows).
 //   reference_replay CAPTURE.wav CONFIG-WORDS...
 #include <cstdio>
 #include <cstring>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "app_config.h"
-#include "vlp/decode/replay_csv.h"
 #include "vlp/demod/goertzel_bank.h"
 #include "vlp/demod/iq_demodulator_bank.h"
 #include "vlp/receiver/receiver.h"
+#include "vlp/rows/impact_row_codec.h"
+#include "vlp/rows/receiver_rows.h"
 #include "wav_header.h"
 
 namespace {
@@ -19,23 +21,16 @@ namespace {
 template <class Bank>
 void Replay(const vlp::firmware::AppConfig& c, const std::vector<vlp::AdcFrame>& frames) {
   vlp::Receiver<Bank> receiver(vlp::firmware::MakeReceiverConfig(c));
-  std::puts(vlp::decode::kReplayCsvHeader);
+  std::ostringstream out;
+  vlp::rows::ImpactRowWriter writer(out, vlp::rows::Format::kCsv, vlp::rows::kImpactColumns);
+  writer.Header();
+  std::fputs(out.str().c_str(), stdout);
+  out.str("");
   receiver.Process(frames.data(), frames.size(), [&](const vlp::Measurement& m) {
-    for (size_t k = 0; k < m.num_emitters; ++k) {
-      const vlp::EmitterMeasurement& e = m.emitter[k];
-      vlp::decode::ReplayRow row;
-      row.window = m.window_index;
-      row.first_sample = m.first_sample;
-      row.sample_rate_hz = c.sample_rate_hz;
-      row.emitter = e.id;
-      row.frequency_mhz = c.emitter_frequency_mhz[k];
-      row.x_nm = e.x_nm;
-      row.y_nm = e.y_nm;
-      row.amplitude_q8 = e.amplitude_q8;
-      row.snr_cb = e.snr_cb;
-      row.flags = e.flags;
-      std::puts(vlp::decode::FormatReplayRow(row).c_str());
-    }
+    for (size_t k = 0; k < m.num_emitters; ++k)
+      writer.Write(vlp::rows::RowOfMeasurement(m, k, c.emitter[k].frequency_mhz, c.sample_rate_hz));
+    std::fputs(out.str().c_str(), stdout);
+    out.str("");
   });
 }
 
@@ -65,7 +60,7 @@ int main(int argc, char** argv) {
     return std::fprintf(stderr, "%s: %s\n", argv[1], e), 2;
   std::vector<vlp::AdcFrame> frames(wav.data_bytes / sizeof(vlp::AdcFrame));
   std::memcpy(frames.data(), bytes.data() + wav.data_offset, frames.size() * sizeof(vlp::AdcFrame));
-  if (c.method == vlp::protocol::Method::kIq) Replay<vlp::demod::IqDemodulatorBank>(c, frames);
+  if (c.method == vlp::config::Method::kIq) Replay<vlp::demod::IqDemodulatorBank>(c, frames);
   else Replay<vlp::demod::GoertzelBank>(c, frames);
   return 0;
 }

@@ -8,6 +8,22 @@
 // stack ([sp] x, [sp+4] this emitter's table, [sp+8] quads, [sp+12]
 // emitters left); the stack arguments are at [sp+52..60], and the partial
 // pointer slot is advanced in place (the callee's to use).
+#include "vlp/boards/cortex_m/smlald_mix_kernel.h"
+
+#include <stddef.h>
+
+// The layouts the assembly reads at fixed offsets: a change on the C++ side
+// must fail to build.
+namespace vlp::firmware {
+static_assert(sizeof(demod::DotPair) == 16 && offsetof(demod::DotPair, with_cos) == 0 &&
+                  offsetof(demod::DotPair, with_sin) == 8,
+              "partial {int64 cos at #0, int64 sin at #8}");
+static_assert(demod::PairedReferenceTable<8>::CosIndex(2) == 4 && demod::PairedReferenceTable<8>::CosIndex(3) == 5,
+              "one LDM of 4 words = {cos u, cos u+1, sin u, sin u+1}");
+static_assert(offsetof(demod::PairedReferenceTable<8>, v) == 0 && sizeof(demod::PairedReferenceTable<8>) == 32,
+              "a table is its int16 pairs alone (the next emitter's is reference_bytes on)");
+}  // namespace vlp::firmware
+
 asm(R"(
   .syntax unified
   .thumb

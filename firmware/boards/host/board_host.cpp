@@ -1,7 +1,9 @@
 // Host board: the app runs natively (and under the sanitizers). Its "DMA"
 // copies blocks of a WAV capture into the ring, dma_rate_percent / 100 blocks
 // per wait (more than the ring holds = overrun); its UART is a file, its CAN a
-// candump log next to it, its watchdog aborts a loop that stops kicking.
+// candump log next to it stamped with the capture time (samples delivered /
+// fs, so runs are reproducible and canplayer replays them at the real pace),
+// its watchdog aborts a loop that stops kicking.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -20,6 +22,7 @@ std::vector<AdcFrame> capture;
 size_t next_frame = 0;
 AppRing* ring = nullptr;
 uint32_t blocks_per_event = 1;
+uint32_t sample_rate_hz = 0;
 uint32_t link_budget_per_block = 0;
 uint64_t link_budget = 0;
 std::FILE* uart_out = nullptr;
@@ -75,6 +78,7 @@ bool OpenSource(const AppConfig& config, const char** error) {
   }
   // One block per wait at <= 100 %, more above: more than the ring holds overruns.
   blocks_per_event = config.dma_rate_percent <= 100 ? 1 : config.dma_rate_percent / 100;
+  sample_rate_hz = config.sample_rate_hz;
   link_budget_per_block = config.link_bytes_per_block;
   return true;
 }
@@ -105,7 +109,10 @@ bool SendUart(const uint8_t* packet, size_t n) {
 bool HasCan() { return can_out != nullptr; }
 
 bool SendCan(const protocol::CanFrame& f) {
-  std::fprintf(can_out, "(0.000000) vcan0 %03X%s", f.id, f.fd ? "##0" : "#");
+  // The time the DMA has reached, in whole microseconds (candump's resolution).
+  const uint64_t us = uint64_t{next_frame} * 1000000u / sample_rate_hz;
+  std::fprintf(can_out, "(%llu.%06llu) vcan0 %03X%s", static_cast<unsigned long long>(us / 1000000u),
+               static_cast<unsigned long long>(us % 1000000u), f.id, f.fd ? "##0" : "#");
   for (size_t i = 0; i < f.size; ++i) std::fprintf(can_out, "%02X", f.data[i]);
   std::fputc('\n', can_out);
   return true;

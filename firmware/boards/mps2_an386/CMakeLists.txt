@@ -2,9 +2,8 @@
 # that run it under QEMU against the host replay of the same captures.
 enable_language(C)
 set(_cortex_m ${CMAKE_CURRENT_SOURCE_DIR}/../cortex_m)
-add_executable(vlp_firmware board_mps2.cpp vectors.cpp ${_cortex_m}/startup.cpp ${_cortex_m}/smlald_mix_kernel.cpp
-               ${_cortex_m}/split_channel_stats.cpp
-               ${_cortex_m}/smlal_resonator_kernel.cpp)
+add_subdirectory(${_cortex_m} cortex_m)  # vlp_board_kernels: the Cortex-M4 kernel set
+add_executable(vlp_firmware board_mps2.cpp vectors.cpp ${_cortex_m}/startup.cpp)
 set_target_properties(vlp_firmware PROPERTIES SUFFIX .elf)
 target_include_directories(vlp_firmware PRIVATE ${_cortex_m})
 target_link_libraries(vlp_firmware PRIVATE vlp_firmware_app)
@@ -17,6 +16,7 @@ add_custom_command(TARGET vlp_firmware POST_BUILD
   COMMAND ${CMAKE_SIZE} $<TARGET_FILE:vlp_firmware>)
 
 # The same firmware with the core's portable kernels: the benchmark's peer.
+vlp_add_firmware_app(vlp_firmware_app_portable vlp_portable_kernels)
 add_executable(vlp_firmware_portable board_mps2.cpp vectors.cpp ${_cortex_m}/startup.cpp)
 set_target_properties(vlp_firmware_portable PROPERTIES SUFFIX .elf)
 target_include_directories(vlp_firmware_portable PRIVATE ${_cortex_m})
@@ -38,12 +38,10 @@ target_link_libraries(vlp_watchdog_check PRIVATE vlp_firmware_config)
 target_link_options(vlp_watchdog_check PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld -L${_cortex_m})
 
 # The assembly kernels against the portable ones, word for word (fw-qemu test).
-add_executable(vlp_kernel_check kernel_check.cpp board_mps2.cpp vectors.cpp ${_cortex_m}/startup.cpp
-               ${_cortex_m}/smlald_mix_kernel.cpp ${_cortex_m}/split_channel_stats.cpp
-               ${_cortex_m}/smlal_resonator_kernel.cpp)
+add_executable(vlp_kernel_check kernel_check.cpp board_mps2.cpp vectors.cpp ${_cortex_m}/startup.cpp)
 set_target_properties(vlp_kernel_check PROPERTIES SUFFIX .elf)
 target_include_directories(vlp_kernel_check PRIVATE ${_cortex_m} ${PROJECT_SOURCE_DIR}/firmware/app)
-target_link_libraries(vlp_kernel_check PRIVATE vlp_firmware_config)
+target_link_libraries(vlp_kernel_check PRIVATE vlp_firmware_config vlp_board_kernels)
 target_link_options(vlp_kernel_check PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld -L${_cortex_m})
 
 # Host programs for the tests, built natively as an external project.

@@ -11,11 +11,11 @@
 
 #include "board.h"
 #include "firmware_main.h"
-#include "smlal_resonator_kernel.h"
-#include "smlald_mix_kernel.h"
-#include "split_channel_stats.h"
 #include "text_format.h"
-#include "vlp/demod/channel_stats.h"
+#include "vlp/boards/cortex_m/dsp_front_end.h"
+#include "vlp/boards/cortex_m/smlald_mix_kernel.h"
+#include "vlp/boards/cortex_m/smmlar_resonate_rotate_kernel.h"
+#include "vlp/demod/front_end.h"
 #include "vlp/demod/goertzel_bank.h"
 #include "vlp/demod/mix_kernel.h"
 
@@ -77,8 +77,8 @@ void CheckSplitAndStats() {
         memset(rows_asm, 0, sizeof rows_asm);
         memset(rows_portable, 0, sizeof rows_portable);
         const uint32_t clipped_asm =
-            SplitChannelStats::SplitAndAccumulate(frames, n, rows_asm + offset, kStride, rail[0], rail[1], s_asm);
-        const uint32_t clipped_portable = demod::PortableChannelStats::SplitAndAccumulate(
+            DspFrontEnd::SplitAndAccumulate(frames, n, rows_asm + offset, kStride, rail[0], rail[1], s_asm);
+        const uint32_t clipped_portable = demod::PortableFrontEnd::SplitAndAccumulate(
             frames, n, rows_portable + offset, kStride, rail[0], rail[1], s_portable);
         Expect(clipped_asm == clipped_portable, "split: clipped count");
         Expect(memcmp(rows_asm, rows_portable, sizeof rows_asm) == 0, "split: rows");
@@ -97,7 +97,7 @@ void CheckTaperRows() {
       for (size_t i = 0; i < kChannels * kStride; ++i) rows_asm[i] = rows_portable[i] = RandomSample();
       for (uint32_t t = 0; t < n; ++t) weights[t] = static_cast<int32_t>(Next() % 32768u);
       weights[0] = 32767;
-      SplitChannelStats::TaperRows(rows_asm + offset, kStride, weights, n);
+      DspFrontEnd::TaperRows(rows_asm + offset, kStride, weights, n);
       demod::TaperRows(rows_portable + offset, kStride, weights, n);
       Expect(memcmp(rows_asm, rows_portable, sizeof rows_asm) == 0, "taper rows");
     }
@@ -168,16 +168,16 @@ void CheckResonators() {
           for (size_t c = 0; c < kChannels; ++c) input[t][c] = static_cast<int32_t>(RandomSample()) * 32;
         }
         RandomStates(lanes);
-        SmlalResonatorKernel::Run(input, len, coefficient, s1_asm, s2_asm, lanes);
-        demod::PortableResonatorKernel::Run(input, len, coefficient, s1_portable, s2_portable, lanes);
+        SmmlarResonateRotateKernel::Run(input, len, coefficient, s1_asm, s2_asm, lanes);
+        demod::PortableResonateRotateKernel::Run(input, len, coefficient, s1_portable, s2_portable, lanes);
         Expect(StatesEqual(lanes), "resonator: int32 frames");
         for (int shift : {5, 9}) {
           for (size_t i = 0; i < kChannels * kStride; ++i) {
             rows_asm[i] = shift == 5 ? RandomSample() : static_cast<int16_t>(RandomSample() >> 4);
           }
           RandomStates(lanes);
-          SmlalResonatorKernel::RunRows(rows_asm, kStride, shift, len, coefficient, s1_asm, s2_asm, lanes);
-          demod::PortableResonatorKernel::RunRows(rows_asm, kStride, shift, len, coefficient, s1_portable,
+          SmmlarResonateRotateKernel::RunRows(rows_asm, kStride, shift, len, coefficient, s1_asm, s2_asm, lanes);
+          demod::PortableResonateRotateKernel::RunRows(rows_asm, kStride, shift, len, coefficient, s1_portable,
                                                   s2_portable, lanes);
           Expect(StatesEqual(lanes), "resonator: int16 rows");
         }
@@ -194,8 +194,8 @@ void CheckResonators() {
       for (int run = 0; run < 5; ++run) {
         RandomStates(lanes);
         const uint32_t last = Next();
-        SmlalResonatorKernel::AddRuns(last, word, step, s1_asm, s2_asm, sums_asm, emitters);
-        demod::PortableResonatorKernel::AddRuns(last, word, step, s1_portable, s2_portable, sums_portable, emitters);
+        SmmlarResonateRotateKernel::AddRuns(last, word, step, s1_asm, s2_asm, sums_asm, emitters);
+        demod::PortableResonateRotateKernel::AddRuns(last, word, step, s1_portable, s2_portable, sums_portable, emitters);
         Expect(StatesEqual(lanes), "add runs: states back to rest");
       }
       Expect(memcmp(sums_asm, sums_portable, sizeof sums_asm) == 0, "add runs: sums");

@@ -21,12 +21,12 @@
 #include <vector>
 
 #include "vlp/capture/wav_writer.h"
-#include "vlp/demod/goertzel_bank.h"
-#include "vlp/demod/iq_demodulator_bank.h"
+#include "vlp/config/receiver_toml.h"
+#include "vlp/demod/kernel_set.h"
 #include "vlp/dsp/fft_bank.h"
-#include "vlp/kernels/avx2_channel_stats.h"
+#include "vlp/kernels/avx2_front_end.h"
 #include "vlp/kernels/avx2_mix_kernel.h"
-#include "vlp/kernels/avx2_resonator_kernel.h"
+#include "vlp/kernels/avx2_resonate_rotate_kernel.h"
 #include "vlp/kernels/kernel_selection.h"
 #include "vlp/nco/nco.h"
 #include "vlp/receiver/receiver.h"
@@ -71,11 +71,6 @@ std::vector<double> Frequencies(size_t k) {
   return f;
 }
 
-template <class IqBank, class GoertzelBank>
-struct Banks {
-  using Iq = IqBank;
-  using Goertzel = GoertzelBank;
-};
 // Kernels that do no work (the compiler must still produce what they would
 // read): the bank with them costs everything but the kernel, the ceiling any
 // kernel can reach inside this bank.
@@ -86,7 +81,7 @@ struct NoMixKernel : vlp::demod::SplitTableMixKernel<NoMixKernel> {
     return {};
   }
 };
-struct NoResonatorKernel {
+struct NoResonateRotateKernel {
   __attribute__((noinline)) static void Run(const int32_t (*input)[vlp::kChannels], uint32_t, const int32_t*, int32_t*,
                                             int32_t*, size_t) {
     asm volatile("" : : "r"(input) : "memory");
@@ -99,25 +94,21 @@ struct NoResonatorKernel {
   // The rotation is the bank's per-run work, not the kernel's: kept.
   static void AddRuns(uint32_t last, const uint32_t* word, const vlp::nco::CosSin* step, int32_t* s1, int32_t* s2,
                       vlp::demod::ChannelIq (*sums)[vlp::kChannels], size_t count) {
-    vlp::demod::PortableResonatorKernel::AddRuns(last, word, step, s1, s2, sums, count);
+    vlp::demod::PortableResonateRotateKernel::AddRuns(last, word, step, s1, s2, sums, count);
   }
 };
-using NoKernelBanks =
-    Banks<vlp::demod::BasicIqDemodulatorBank<NoMixKernel>, vlp::demod::BasicGoertzelBank<NoResonatorKernel>>;
-using PortableBanks = Banks<vlp::demod::IqDemodulatorBank, vlp::demod::GoertzelBank>;
-using Avx2Banks = Banks<vlp::demod::BasicIqDemodulatorBank<vlp::kernels::Avx2MixKernel, vlp::kernels::Avx2ChannelStats>,
-                        vlp::demod::BasicGoertzelBank<vlp::kernels::Avx2ResonatorKernel, vlp::kernels::Avx2ChannelStats>>;
+using NoKernelSet = vlp::demod::KernelSet<NoMixKernel, NoResonateRotateKernel, vlp::demod::PortableFrontEnd>;
 
-// Seconds for the iq and goertzel receivers over all frames.
-template <class B>
+// Seconds for the iq and goertzel receivers of kernel set K over all frames.
+template <class K>
 std::pair<double, double> TimeBanks(const vlp::ReceiverConfig& rc, const std::vector<vlp::AdcFrame>& frames,
                                     int64_t& sink) {
   const double t_iq = Seconds([&] {
-    auto r = std::make_unique<vlp::Receiver<typename B::Iq>>(rc);
+    auto r = std::make_unique<vlp::Receiver<vlp::demod::IqBankFor<K>>>(rc);
     r->Process(frames.data(), frames.size(), [&](const vlp::Measurement& m) { sink += m.emitter[0].x_nm; });
   });
   const double t_g = Seconds([&] {
-    auto r = std::make_unique<vlp::Receiver<typename B::Goertzel>>(rc);
+    auto r = std::make_unique<vlp::Receiver<vlp::demod::GoertzelBankFor<K>>>(rc);
     r->Process(frames.data(), frames.size(), [&](const vlp::Measurement& m) { sink += m.emitter[0].x_nm; });
   });
   return {t_iq, t_g};
@@ -215,10 +206,11 @@ int main(int argc, char** argv) {
     const double work = 4.0 * k * kFrames;
     int64_t sink = 0;
     // What replay runs (VLP_KERNEL, else the best this CPU has), and portable.
-    const bool avx2 = vlp::kernels::KernelSetFromEnvironment() == vlp::kernels::KernelSet::kAvx2;
-    const auto [t_iq, t_g] = avx2 ? TimeBanks<Avx2Banks>(rc, frames, sink) : TimeBanks<PortableBanks>(rc, frames, sink);
-    const auto [t_iq_portable, t_g_portable] = TimeBanks<PortableBanks>(rc, frames, sink);
-    const auto [t_iq_none, t_g_none] = TimeBanks<NoKernelBanks>(rc, frames, sink);
+    const auto [t_iq, t_g] = vlp::kernels::WithKernelSet(vlp::kernels::KernelSetFromEnvironment(), [&](auto k) {
+      return TimeBanks<decltype(k)>(rc, frames, sink);
+    });
+    const auto [t_iq_portable, t_g_portable] = TimeBanks<vlp::kernels::PortableKernelSet>(rc, frames, sink);
+    const auto [t_iq_none, t_g_none] = TimeBanks<NoKernelSet>(rc, frames, sink);
     const double t_fft = Seconds([&] {
       vlp::dsp::FftBank b(hc);
       b.Process(frames.data(), frames.size(), [&](const vlp::dsp::HostWindow& w) { sink += w.window_index; });
@@ -234,10 +226,16 @@ int main(int argc, char** argv) {
     for (const char* method : {"iq", "goertzel", "fft"}) {
       const std::string cfg = dir + "/bench_replay_" + method + ".toml";
       {
+        vlp::config::ReceiverParams p;
+        p.sample_rate_hz = static_cast<uint32_t>(kFs);
+        p.window_samples = kWindow;
+        p.method = method == std::string("iq") ? vlp::config::Method::kIq
+                   : method == std::string("goertzel") ? vlp::config::Method::kGoertzel
+                                                       : vlp::config::Method::kFft;
+        for (size_t i = 0; i < k; ++i)
+          p.emitter[p.num_emitters++] = {static_cast<uint16_t>(i + 1), static_cast<uint32_t>(std::lround(freqs[i] * 1000))};
         std::ofstream c(cfg);
-        c << "window_samples = " << kWindow << "\nmethod = \"" << method
-          << "\"\n[psd]\nlength_x_mm = 9\nlength_y_mm = 9\n";
-        for (size_t i = 0; i < k; ++i) c << "[[emitter]]\nid = " << i + 1 << "\nfrequency_hz = " << freqs[i] << "\n";
+        c << vlp::config::ReceiverTomlText(p);
       }
       const double t = Seconds([&] {
         vlp::replay::ReplayOptions o;

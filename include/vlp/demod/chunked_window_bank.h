@@ -3,8 +3,8 @@
 // blocks gives the same bits), the taper, per-channel statistics, clip
 // counting, overrun skips, and the WindowResult handed to the sink.
 //
-// A bank derives from ChunkedWindowBank<Bank, kChunkFrames, StatsKernel>
-// (CRTP; StatsKernel as PortableChannelStats in channel_stats.h) and
+// A bank derives from ChunkedWindowBank<Bank, kChunkFrames, FrontEnd>
+// (CRTP; FrontEnd as PortableFrontEnd in front_end.h) and
 // provides:
 //   uint32_t MixSegment(const AdcFrame* frames, uint32_t len, const int32_t* weights,
 //                       uint32_t chunk_position);
@@ -22,7 +22,8 @@
 
 #include "vlp/demod/amplitude.h"
 #include "vlp/demod/bank_config.h"
-#include "vlp/demod/channel_stats.h"
+#include "vlp/demod/front_end.h"
+#include "vlp/demod/kernel_policies.h"
 #include "vlp/demod/window_clock.h"
 #include "vlp/demod/window_result.h"
 #include "vlp/demod/window_taper.h"
@@ -30,8 +31,10 @@
 
 namespace vlp::demod {
 
-template <class Bank, uint32_t kChunk, class StatsKernel>
+template <class Bank, uint32_t kChunk, class FrontEnd>
 class ChunkedWindowBank {
+  static_assert(CheckFrontEnd<FrontEnd>(), "the bank's front end (kernel_policies.h)");
+
  public:
   static constexpr uint32_t kChunkFrames = kChunk;
 
@@ -92,11 +95,11 @@ class ChunkedWindowBank {
 
   // The raw frames' statistics; returns their clipped channel-samples.
   uint32_t AccumulateStats(const AdcFrame* frames, uint32_t len) {
-    return StatsKernel::Accumulate(frames, len, config_.clip_low, config_.clip_high, stats_);
+    return FrontEnd::Accumulate(frames, len, config_.clip_low, config_.clip_high, stats_);
   }
   // The same, and channel c of frame t to channel0[c * stride + t].
   uint32_t SplitAndAccumulateStats(const AdcFrame* frames, uint32_t len, int16_t* channel0, size_t stride) {
-    return StatsKernel::SplitAndAccumulate(frames, len, channel0, stride, config_.clip_low, config_.clip_high,
+    return FrontEnd::SplitAndAccumulate(frames, len, channel0, stride, config_.clip_low, config_.clip_high,
                                            stats_);
   }
 

@@ -42,7 +42,9 @@
 #include <stdint.h>
 
 #include "vlp/demod/bank_config.h"
-#include "vlp/demod/channel_stats.h"
+#include "vlp/demod/front_end.h"
+#include "vlp/demod/kernel_policies.h"
+#include "vlp/demod/resonate_rotate_kernel.h"
 #include "vlp/demod/chunked_window_bank.h"
 #include "vlp/fixed/fixed_math.h"
 #include "vlp/nco/nco.h"
@@ -67,22 +69,8 @@ struct ResonatorCoefficient {
 // The coefficient of a frequency word, from double precision (+ - * / only,
 // so it is the same on every target).
 constexpr ResonatorCoefficient MakeResonatorCoefficient(uint32_t word) {
-  // cos(2 pi word / 2^32) by octant, as nco::PreciseSinQ30 does for sin.
-  const uint32_t phase = word + (uint32_t{1} << 30);  // sin(phase) = cos(w)
-  const uint32_t octant = phase >> 29;
-  const double r = 2.0 * nco::detail::kPi * static_cast<double>(phase & ((uint32_t{1} << 29) - 1)) / 4294967296.0;
-  const double q = nco::detail::kPi / 4 - r;
-  double v = 0;
-  switch (octant) {
-    case 0: v = nco::detail::SinSeries(r); break;
-    case 1: v = nco::detail::CosSeries(q); break;
-    case 2: v = nco::detail::CosSeries(r); break;
-    case 3: v = nco::detail::SinSeries(q); break;
-    case 4: v = -nco::detail::SinSeries(r); break;
-    case 5: v = -nco::detail::CosSeries(q); break;
-    case 6: v = -nco::detail::CosSeries(r); break;
-    default: v = -nco::detail::SinSeries(q); break;
-  }
+  // cos(w) = sin(w + pi/2), from the NCO's double series.
+  const double v = nco::detail::SinOfPhase(word + (uint32_t{1} << 30));
   const double a = 2.0 * v;  // in [-2, 2]
   int32_t integer = a >= 0 ? static_cast<int32_t>(a + 0.5) : -static_cast<int32_t>(-a + 0.5);
   const double f = (a - integer) * 4294967296.0;  // exact difference; |f| <= 2^31
@@ -114,114 +102,13 @@ inline uint32_t HeadroomRunLength(ResonatorCoefficient c, uint32_t max_length) {
   return max_length;
 }
 
-// nco::CosSinQ30(phase), the same integers, written with 32x32->64
-// products only (each operand below is within int32: |residual| <= 2^21,
-// |d| < 2^23, table entries <= 2^30), which a Cortex-M4 does in one SMULL.
-constexpr nco::CosSin ChunkPhasorQ30(uint32_t phase) {
-  constexpr int kIndexShift = 32 - nco::kSineTableBits;
-  const uint32_t index = (phase + (uint32_t{1} << (kIndexShift - 1))) >> kIndexShift;
-  const int32_t residual = static_cast<int32_t>(phase - (index << kIndexShift));
-  const uint32_t i = index & (nco::kSineTableSize - 1);
-  const int32_t s0 = nco::kSineTable.value[i];
-  const int32_t c0 = nco::kSineTable.value[(i + nco::kSineTableSize / 4) & (nco::kSineTableSize - 1)];
-  constexpr int32_t kPiQ29 = 1686629713;  // as in CosSinQ30
-  const int32_t d = static_cast<int32_t>((int64_t{residual} * kPiQ29 + (int64_t{1} << 28)) >> 29);
-  const int32_t half_d2 = static_cast<int32_t>((int64_t{d} * d + (int64_t{1} << 31)) >> 32);
-  const int64_t sin = s0 + ((int64_t{d} * c0 + (int64_t{1} << 30)) >> 31) -
-                      ((int64_t{half_d2} * s0 + (int64_t{1} << 30)) >> 31);
-  const int64_t cos = c0 - ((int64_t{d} * s0 + (int64_t{1} << 30)) >> 31) -
-                      ((int64_t{half_d2} * c0 + (int64_t{1} << 30)) >> 31);
-  return {static_cast<int32_t>(cos), static_cast<int32_t>(sin)};
-}
-
-// p e^{j step} in Q30, rounded (each part < 2^31 * 2^30 before the shift):
-// the phasor one sample on, 2^-31 from CosSinQ30's own (plus its 4.8e-9).
-constexpr nco::CosSin RotateQ30(nco::CosSin p, nco::CosSin step) {
-  const int32_t minus_sin = -p.sin;
-  return {static_cast<int32_t>((int64_t{p.cos} * step.cos + int64_t{minus_sin} * step.sin + (int64_t{1} << 29)) >> 30),
-          static_cast<int32_t>((int64_t{p.sin} * step.cos + int64_t{p.cos} * step.sin + (int64_t{1} << 29)) >> 30)};
-}
-
-// One resonator step, the reference arithmetic every kernel reproduces.
-constexpr int32_t ResonatorStep(int32_t x, int32_t s1, int32_t s2, int32_t integer, int32_t fraction_q32) {
-  const int64_t feedback = int64_t{integer} * s1 + ((int64_t{fraction_q32} * s1 + (int64_t{1} << 31)) >> 32);
-  // Within int32 by the headroom above; outside it, every kernel wraps alike.
-  return static_cast<int32_t>(static_cast<uint32_t>(static_cast<uint64_t>(int64_t{x} - s2 + feedback)));
-}
-
-// The resonators of lanes 0..lanes-1 (lane = emitter * 4 + channel) over len
-// samples from the states given: lane l reads input[t][l % 4] and has
-// coefficient (coefficient[2l], coefficient[2l+1]) = (integer, Q32 fraction),
-// s1_state = s[t-1], s2_state = s[t-2]. The interface BasicGoertzelBank is
-// templated on; a faster kernel (host SIMD, MCU assembly) must give the same
-// bits (tests/host/kernels, and the fw-qemu runs against the host replay).
-struct PortableResonatorKernel {
-  static void Run(const int32_t (*input)[kChannels], uint32_t len, const int32_t* coefficient,
-                  int32_t* s1_state, int32_t* s2_state, size_t lanes) {
-    for (size_t l = 0; l < lanes; ++l) {
-      const int32_t integer = coefficient[2 * l], fraction = coefficient[2 * l + 1];
-      int32_t s1 = s1_state[l], s2 = s2_state[l];
-      for (uint32_t t = 0; t < len; ++t) {
-        const int32_t s = ResonatorStep(input[t][l % kChannels], s1, s2, integer, fraction);
-        s2 = s1;
-        s1 = s;
-      }
-      s1_state[l] = s1;
-      s2_state[l] = s2;
-    }
-  }
-
-  // The same over int16 rows, x = row[c * stride + t] * 2^shift (the
-  // statistics split's rows, held at the rails): what Run gives on that
-  // int32 input. A kernel whose RunsRows(shift) is false gets the int32
-  // input instead.
-  static constexpr bool RunsRows(int /*shift*/) { return true; }
-  static void RunRows(const int16_t* channel0, size_t stride, int shift, uint32_t len, const int32_t* coefficient,
-                      int32_t* s1_state, int32_t* s2_state, size_t lanes) {
-    const int32_t scale = int32_t{1} << shift;
-    for (size_t l = 0; l < lanes; ++l) {
-      const int16_t* row = channel0 + (l % kChannels) * stride;
-      const int32_t integer = coefficient[2 * l], fraction = coefficient[2 * l + 1];
-      int32_t s1 = s1_state[l], s2 = s2_state[l];
-      for (uint32_t t = 0; t < len; ++t) {
-        const int32_t s = ResonatorStep(row[t] * scale, s1, s2, integer, fraction);
-        s2 = s1;
-        s1 = s;
-      }
-      s1_state[l] = s1;
-      s2_state[l] = s2;
-    }
-  }
-
-  // Each run's result into the window: for emitters k < count, P0 =
-  // ChunkPhasorQ30(word[k] last) (last: the run's last sample) and P1 =
-  // RotateQ30(P0, step[k]), then for its lanes l = 4k + c
-  //   sums[k][c] += s1[l] conj(P0) - s2[l] conj(P1)
-  // (32x32 products, sums below 2^62, rounded to 2^F units) and the
-  // states back to rest.
-  static void AddRuns(uint32_t last, const uint32_t* word, const nco::CosSin* step, int32_t* s1, int32_t* s2,
-                      ChannelIq (*sums)[kChannels], size_t count) {
-    for (size_t k = 0; k < count; ++k) {
-      const nco::CosSin p0 = ChunkPhasorQ30(word[k] * last);
-      const nco::CosSin p1 = RotateQ30(p0, step[k]);
-      const int32_t minus_cos1 = -p1.cos, minus_sin0 = -p0.sin;  // |.| <= 2^30
-      for (size_t c = 0; c < kChannels; ++c) {
-        const size_t l = k * kChannels + c;
-        const int32_t a = s1[l], b = s2[l];
-        sums[k][c].i += (int64_t{a} * p0.cos + int64_t{b} * minus_cos1 + (int64_t{1} << 29)) >> 30;
-        sums[k][c].q += (int64_t{a} * minus_sin0 + int64_t{b} * p1.sin + (int64_t{1} << 29)) >> 30;
-        s1[l] = 0;
-        s2[l] = 0;
-      }
-    }
-  }
-};
-
-template <class ResonatorKernel, class StatsKernel = PortableChannelStats>
-class BasicGoertzelBank : public ChunkedWindowBank<BasicGoertzelBank<ResonatorKernel, StatsKernel>,
-                                                   kGoertzelChunkFrames, StatsKernel> {
-  using Base = ChunkedWindowBank<BasicGoertzelBank<ResonatorKernel, StatsKernel>, kGoertzelChunkFrames, StatsKernel>;
+template <class ResonateRotateKernel, class FrontEnd = PortableFrontEnd>
+class BasicGoertzelBank : public ChunkedWindowBank<BasicGoertzelBank<ResonateRotateKernel, FrontEnd>,
+                                                   kGoertzelChunkFrames, FrontEnd> {
+  using Base = ChunkedWindowBank<BasicGoertzelBank<ResonateRotateKernel, FrontEnd>, kGoertzelChunkFrames, FrontEnd>;
   friend Base;
+  static_assert(CheckResonateRotateKernel<ResonateRotateKernel>(),
+                "the Goertzel bank's resonate-rotate kernel (kernel_policies.h)");
 
  public:
   using Base::kChunkFrames;
@@ -269,7 +156,7 @@ class BasicGoertzelBank : public ChunkedWindowBank<BasicGoertzelBank<ResonatorKe
   // with a tapered segment (or a kernel that cannot take rows at this F):
   // int32 input_, weighted and in Q(F).
   uint32_t MixSegment(const AdcFrame* frames, uint32_t len, const int32_t* weights, uint32_t chunk_position) {
-    if (chunk_position == 0) rows_only_ = ResonatorKernel::RunsRows(input_shift_);
+    if (chunk_position == 0) rows_only_ = ResonateRotateKernel::RunsRows(input_shift_);
     int16_t* rows = &scratch_rows_[0][chunk_position];
     const uint32_t clipped = Base::SplitAndAccumulateStats(frames, len, rows, kScratchStride);
     if (clipped != 0) {
@@ -316,17 +203,17 @@ class BasicGoertzelBank : public ChunkedWindowBank<BasicGoertzelBank<ResonatorKe
     for (uint32_t done = 0; done < chunk_length; done += run_length_) {
       const uint32_t len = chunk_length - done < run_length_ ? chunk_length - done : run_length_;
       if (rows_only_) {
-        ResonatorKernel::RunRows(&scratch_rows_[0][done], kScratchStride, input_shift_, len, coefficient_, s1_, s2_,
+        ResonateRotateKernel::RunRows(&scratch_rows_[0][done], kScratchStride, input_shift_, len, coefficient_, s1_, s2_,
                                  num_emitters_ * kChannels);
       } else {
-        ResonatorKernel::Run(input_ + done, len, coefficient_, s1_, s2_, num_emitters_ * kChannels);
+        ResonateRotateKernel::Run(input_ + done, len, coefficient_, s1_, s2_, num_emitters_ * kChannels);
       }
       AddRun(chunk_start + done + len);
     }
   }
 
   void AddRun(uint32_t end) {  // end: the run's last sample + 1, mod 2^32 as the phase
-    ResonatorKernel::AddRuns(end - 1, word_, step_, s1_, s2_, Base::window_sums(), num_emitters_);
+    ResonateRotateKernel::AddRuns(end - 1, word_, step_, s1_, s2_, Base::window_sums(), num_emitters_);
   }
 
   static constexpr size_t kScratchStride = kGoertzelChunkFrames;  // even: word-aligned rows
@@ -348,6 +235,6 @@ class BasicGoertzelBank : public ChunkedWindowBank<BasicGoertzelBank<ResonatorKe
 
 // The bank with the portable kernel (what the host replay runs unless it
 // picks a SIMD kernel).
-using GoertzelBank = BasicGoertzelBank<PortableResonatorKernel>;
+using GoertzelBank = BasicGoertzelBank<PortableResonateRotateKernel>;
 
 }  // namespace vlp::demod

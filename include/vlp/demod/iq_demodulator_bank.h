@@ -18,7 +18,8 @@
 #include <stdint.h>
 
 #include "vlp/demod/bank_config.h"
-#include "vlp/demod/channel_stats.h"
+#include "vlp/demod/front_end.h"
+#include "vlp/demod/kernel_policies.h"
 #include "vlp/demod/chunked_window_bank.h"
 #include "vlp/demod/mix_kernel.h"
 #include "vlp/demod/window_result.h"
@@ -33,11 +34,12 @@ namespace vlp::demod {
 // tables stay at 4 KiB per emitter.
 inline constexpr uint32_t kIqChunkFrames = 1024;
 
-template <class MixKernel, class StatsKernel = PortableChannelStats>
+template <class MixKernel, class FrontEnd = PortableFrontEnd>
 class BasicIqDemodulatorBank
-    : public ChunkedWindowBank<BasicIqDemodulatorBank<MixKernel, StatsKernel>, kIqChunkFrames, StatsKernel> {
-  using Base = ChunkedWindowBank<BasicIqDemodulatorBank<MixKernel, StatsKernel>, kIqChunkFrames, StatsKernel>;
+    : public ChunkedWindowBank<BasicIqDemodulatorBank<MixKernel, FrontEnd>, kIqChunkFrames, FrontEnd> {
+  using Base = ChunkedWindowBank<BasicIqDemodulatorBank<MixKernel, FrontEnd>, kIqChunkFrames, FrontEnd>;
   friend Base;
+  static_assert(CheckMixKernel<MixKernel, kIqChunkFrames>(), "the IQ bank's mix kernel (kernel_policies.h)");
 
  public:
   using Base::kChunkFrames;
@@ -73,7 +75,7 @@ class BasicIqDemodulatorBank
   uint32_t MixSegment(const AdcFrame* frames, uint32_t len, const int32_t* weights,
                       uint32_t chunk_position) {
     const uint32_t clipped = Base::SplitAndAccumulateStats(frames, len, &samples_[0][chunk_position], kChunkFrames);
-    if (weights != nullptr) StatsKernel::TaperRows(&samples_[0][chunk_position], kChunkFrames, weights, len);
+    if (weights != nullptr) FrontEnd::TaperRows(&samples_[0][chunk_position], kChunkFrames, weights, len);
     for (size_t c = 0; c < kChannels; ++c) {
       MixKernel::MixEmitters(&samples_[c][chunk_position], ref_, num_emitters_, chunk_position, len,
                              &partial_[0][c], kChannels);

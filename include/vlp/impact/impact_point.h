@@ -26,11 +26,31 @@ enum class Estimator : uint8_t { kCoherent = 0, kMagnitude = 1 };
 struct ImpactPoint {
   int32_t x_nm = 0;
   int32_t y_nm = 0;
-  bool valid = false;  // false if the four currents sum to <= 0
+  bool valid = false;    // false if the four currents sum to <= 0
+  bool off_psd = false;  // |x| > Lx/2 or |y| > Ly/2 (exact ratio, before rounding)
 };
 
+// Round(n * half_length / sum) saturated to the int32 range, for sum in
+// (0, 2^31), |n| < 2^63 and half_length in [1, 2^30). Inside the PSD
+// (|n| <= sum) the product is < 2^61. Beyond, |n| can be up to 2^63 times the
+// sum (a near-zero sum of noisy coherent currents): |n| above bound = (2^31 / h + 1) * sum
+// (< 2^62) already means |x| > 2^31 nm and saturates; below it |n * h| <=
+// (2^31 + h) * sum < 1.5 * 2^62, so the product never overflows.
+inline int32_t SaturatingScaledRatio(int64_t n, int64_t sum, int32_t half_length) {
+  const int64_t bound = (int64_t{INT32_MAX} / half_length + 1) * sum;
+  if (n > bound) return INT32_MAX;
+  if (n < -bound) return -INT32_MAX;
+  const int64_t v = fixed::RoundDiv(n * half_length, sum);
+  return v > INT32_MAX ? INT32_MAX : v < -INT32_MAX ? -INT32_MAX : static_cast<int32_t>(v);
+}
+
 // Eqs. (1)-(2) on four non-normalised currents (any common scale), each
-// |w_c| < 2^61 and the sum positive.
+// |w_c| < 2^61 (so |nx|, |ny|, sum < 2^63); half lengths in [1, 2^30) nm
+// (config Validate: PSD lengths in (0, 1 m]). Not valid if the sum is <= 0;
+// off_psd if the ratio |n| / sum exceeds 1, decided on the exact integers.
+// x, y are then still the formula's value (saturated to +-(2^31 - 1) nm).
+// Only kCoherent currents can be negative and so exceed the ratio 1;
+// kMagnitude's |Z_c| fold a spot beyond the edge back inside, unflagged.
 inline ImpactPoint ImpactFromCurrents(const int64_t w[kChannels], int32_t half_length_x_nm,
                                       int32_t half_length_y_nm) {
   ImpactPoint p;
@@ -38,6 +58,7 @@ inline ImpactPoint ImpactFromCurrents(const int64_t w[kChannels], int32_t half_l
   if (sum <= 0) return p;
   int64_t nx = (w[kX2] + w[kY1]) - (w[kX1] + w[kY2]);
   int64_t ny = (w[kX2] + w[kY2]) - (w[kX1] + w[kY1]);
+  p.off_psd = fixed::Abs64(nx) > static_cast<uint64_t>(sum) || fixed::Abs64(ny) > static_cast<uint64_t>(sum);
   // Bring the sum below 2^31 so that n * L/2 fits in 64 bits; 31 bits of the
   // ratio are kept (2e-3 nm on a 9 mm PSD).
   const int s = fixed::NormalizingShift(static_cast<uint64_t>(sum), 31);
@@ -45,8 +66,8 @@ inline ImpactPoint ImpactFromCurrents(const int64_t w[kChannels], int32_t half_l
   nx >>= s;
   ny >>= s;
   if (sum <= 0) return p;
-  p.x_nm = static_cast<int32_t>(fixed::RoundDiv(nx * half_length_x_nm, sum));
-  p.y_nm = static_cast<int32_t>(fixed::RoundDiv(ny * half_length_y_nm, sum));
+  p.x_nm = SaturatingScaledRatio(nx, sum, half_length_x_nm);
+  p.y_nm = SaturatingScaledRatio(ny, sum, half_length_y_nm);
   p.valid = true;
   return p;
 }

@@ -65,22 +65,7 @@ constexpr int16_t RoundQ30ToQ15(int32_t v) {
 // interpolation error would shift the resonator's frequency. Uses only
 // + - * /, so it is bit-identical on every target.
 constexpr int32_t PreciseSinQ30(uint32_t phase) {
-  const uint32_t octant = phase >> 29;
-  const uint32_t rest = phase & ((uint32_t{1} << 29) - 1);
-  const double r = 2.0 * detail::kPi * static_cast<double>(rest) / 4294967296.0;  // [0, pi/4)
-  const double q = detail::kPi / 4 - r;
-  double v = 0;
-  switch (octant) {
-    case 0: v = detail::SinSeries(r); break;
-    case 1: v = detail::CosSeries(q); break;
-    case 2: v = detail::CosSeries(r); break;
-    case 3: v = detail::SinSeries(q); break;
-    case 4: v = -detail::SinSeries(r); break;
-    case 5: v = -detail::CosSeries(q); break;
-    case 6: v = -detail::CosSeries(r); break;
-    default: v = -detail::SinSeries(q); break;
-  }
-  return detail::RoundToInt32(kSineAmplitude * v);
+  return detail::RoundToInt32(kSineAmplitude * detail::SinOfPhase(phase));
 }
 
 constexpr CosSin PreciseCosSinQ30(uint32_t phase) {

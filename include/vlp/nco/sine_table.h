@@ -36,11 +36,13 @@ constexpr double CosSeries(double x) {
   return sum;
 }
 
-// sin(2*pi*i/n) by octant symmetry, for 0 <= i < n, n divisible by 8.
-constexpr double SinOfFraction(size_t i, size_t n) {
-  const size_t octant = (i * 8) / n;
-  const size_t base = octant * n / 8;
-  const double r = 2.0 * kPi * static_cast<double>(i - base) / static_cast<double>(n);  // [0, pi/4)
+// sin(2 pi phase / 2^32) in double, by octant symmetry: the one series
+// evaluation behind the sine table, nco::PreciseSinQ30 and the Goertzel
+// coefficients (so all three agree to the bit on every target).
+constexpr double SinOfPhase(uint32_t phase) {
+  const uint32_t octant = phase >> 29;
+  const uint32_t rest = phase & ((uint32_t{1} << 29) - 1);
+  const double r = 2.0 * kPi * static_cast<double>(rest) / 4294967296.0;  // [0, pi/4)
   const double q = kPi / 4 - r;  // for the odd octants, measured from the next octant
   switch (octant) {
     case 0: return SinSeries(r);
@@ -65,7 +67,8 @@ struct SineTable {
 constexpr SineTable MakeSineTable() {
   SineTable t{};
   for (size_t i = 0; i < kSineTableSize; ++i) {
-    t.value[i] = RoundToInt32(kSineAmplitude * SinOfFraction(i, kSineTableSize));
+    // Entry i is the phase i 2^(32 - bits): the same double as 2 pi i / size.
+    t.value[i] = RoundToInt32(kSineAmplitude * SinOfPhase(static_cast<uint32_t>(i) << (32 - kSineTableBits)));
   }
   t.value[kSineTableSize] = t.value[0];
   return t;

@@ -15,6 +15,7 @@ enum MeasurementFlag : uint16_t {
   kFlagLowSignal = 1u << 1,  // amplitude or SNR below the configured minimum
   kFlagOverrun = 1u << 2,    // samples of the window were lost to a DMA overrun
   kFlagInvalid = 1u << 3,    // no impact point (currents sum to <= 0)
+  kFlagOffPsd = 1u << 4,     // impact point outside the active area: |x| > Lx/2 or |y| > Ly/2
 };
 
 struct EmitterMeasurement {

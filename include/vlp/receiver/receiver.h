@@ -60,6 +60,7 @@ inline Measurement MakeMeasurement(const demod::WindowResult& r, const ReceiverC
     out.snr_cb = impact::SnrCentiDb(noise, k);
     uint16_t flags = window_flags;
     if (!p.valid) flags |= kFlagInvalid;
+    if (p.off_psd) flags |= kFlagOffPsd;
     if (out.amplitude_q8 < cfg.min_amplitude_q8 || out.snr_cb < cfg.min_snr_cb)
       flags |= kFlagLowSignal;
     out.flags = flags;

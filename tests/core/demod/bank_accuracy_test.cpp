@@ -7,8 +7,8 @@
 #include <complex>
 #include <cstdio>
 
-#include "../support/test_signal.h"
-#include "demod_test_util.h"
+#include "support/test_signal.h"
+#include "support/demod_test_util.h"
 #include "vlp/demod/goertzel_bank.h"
 #include "vlp/demod/iq_demodulator_bank.h"
 #include "vlp/reference/dft_reference.h"
@@ -16,12 +16,12 @@
 namespace vlp::demod {
 namespace {
 
-using testing::AmplitudeOf;
-using testing::MakeBankConfig;
-using testing::MakeSignal;
-using testing::RunBank;
-using testing::SignalSpec;
-using testing::UniformTone;
+using test_support::AmplitudeOf;
+using test_support::MakeBankConfig;
+using test_support::MakeSignal;
+using test_support::RunBank;
+using test_support::SignalSpec;
+using test_support::UniformTone;
 
 template <class Bank>
 class BankTest : public ::testing::Test {};
@@ -192,7 +192,7 @@ TYPED_TEST(BankTest, FullScaleSquareWaveLongestWindowNoWrap) {
 }
 
 TEST(BankConfig, ValidateRejectsWhatCannotWork) {
-  using testing::MakeBankConfig;
+  using test_support::MakeBankConfig;
   EXPECT_EQ(Validate(MakeBankConfig({50000}, 1e6, 1000)), ConfigStatus::kOk);
   EXPECT_EQ(Validate(MakeBankConfig({}, 1e6, 1000)), ConfigStatus::kNoEmitters);
   EXPECT_EQ(Validate(MakeBankConfig({500000}, 1e6, 1000)), ConfigStatus::kFrequencyAboveNyquist);
@@ -212,7 +212,7 @@ namespace {
 // them at the rails (its headroom is sized for them), counts them, and
 // nothing overflows (UBSan would stop the test).
 TEST(GoertzelBank, SamplesBeyondTheRailsAreHeldAndCounted) {
-  auto config = testing::MakeBankConfig({50000}, 1e6, 1000);
+  auto config = test_support::MakeBankConfig({50000}, 1e6, 1000);
   config.clip_low = -2048;
   config.clip_high = 2047;
   GoertzelBank bank(config);
@@ -220,14 +220,14 @@ TEST(GoertzelBank, SamplesBeyondTheRailsAreHeldAndCounted) {
   std::vector<AdcFrame> frames(1000);
   for (size_t t = 0; t < frames.size(); ++t)
     for (auto& v : frames[t].ch) v = (t / 10) % 2 ? 32767 : -32768;
-  const auto windows = testing::RunBank(bank, frames);
+  const auto windows = test_support::RunBank(bank, frames);
   ASSERT_EQ(windows.size(), 1u);
   EXPECT_EQ(windows[0].clipped_samples, 4000u);
   // Same as the square wave at the rails.
   for (auto& f : frames)
     for (auto& v : f.ch) v = v > 0 ? 2047 : -2048;
   GoertzelBank railed(config);
-  const auto expected = testing::RunBank(railed, frames);
+  const auto expected = test_support::RunBank(railed, frames);
   EXPECT_EQ(windows[0].emitter[0].channel[0].i, expected[0].emitter[0].channel[0].i);
   EXPECT_EQ(windows[0].emitter[0].channel[0].q, expected[0].emitter[0].channel[0].q);
 }

@@ -10,7 +10,7 @@
 #include <random>
 #include <vector>
 
-#include "demod_test_util.h"
+#include "support/demod_test_util.h"
 #include "vlp/demod/goertzel_bank.h"
 
 namespace vlp::demod {
@@ -52,7 +52,7 @@ TEST(GoertzelBank, AddRunsAddsTheRotatedRun) {
     ChannelIq before[kEmitters][kChannels];
     std::copy(&sums[0][0], &sums[0][0] + kLanes, &before[0][0]);
     const uint32_t last = static_cast<uint32_t>(rng());
-    PortableResonatorKernel::AddRuns(last, word, step, s1, s2, sums, kEmitters);
+    PortableResonateRotateKernel::AddRuns(last, word, step, s1, s2, sums, kEmitters);
     for (size_t l = 0; l < kLanes; ++l) {
       const double w = 2 * M_PI * word[l / kChannels] / 4294967296.0;
       // The run's last sample's phase, mod 2 pi, from the word (as the NCO).
@@ -80,7 +80,7 @@ TEST(GoertzelBank, WorstCaseHeadroomAtFullScaleNoWrap) {
   const uint32_t n = 10000;
   for (const WorstCase& wc : {WorstCase{0, -32768, 32767, false}, WorstCase{1u << 31, -32768, 32767, true},
                               WorstCase{0, -2048, 2047, false}, WorstCase{1u << 31, -2048, 2047, true}}) {
-    BankConfig config = testing::MakeBankConfig({1000}, 1e6, n);
+    BankConfig config = test_support::MakeBankConfig({1000}, 1e6, n);
     config.emitter[0].frequency_word = wc.word;
     config.clip_low = wc.clip_low;
     config.clip_high = wc.clip_high;
@@ -91,7 +91,7 @@ TEST(GoertzelBank, WorstCaseHeadroomAtFullScaleNoWrap) {
     auto bank = std::make_unique<GoertzelBank>(config);
     // |x| 2^F = 2^19 exactly: the headroom's bound is reached in every chunk.
     ASSERT_EQ(double(-wc.clip_low) * bank->reference_scale(), double(1 << kGoertzelInputBits));
-    const auto windows = testing::RunBank(*bank, frames, 512);
+    const auto windows = test_support::RunBank(*bank, frames, 512);
     ASSERT_EQ(windows.size(), 1u);
     double exact = 0;
     for (uint32_t t = 0; t < n; ++t) exact += frames[t].ch[0] * (wc.alternate && t % 2 ? -1.0 : 1.0);
@@ -115,12 +115,12 @@ namespace {
 // The run length follows the headroom: 63 at w = 0 and pi, 96 (the chunk) at the
 // emitters of a 1 MS/s capture, the shortest of the bank's emitters.
 TEST(GoertzelBank, RunLengthFollowsTheHeadroom) {
-  EXPECT_EQ(GoertzelBank(testing::MakeBankConfig({50000, 90000}, 1e6, 1000)).run_length(), kGoertzelChunkFrames);
-  EXPECT_EQ(GoertzelBank(testing::MakeBankConfig({40000, 110000}, 1e6, 1000)).run_length(), kGoertzelChunkFrames);
-  const uint32_t low = GoertzelBank(testing::MakeBankConfig({1000, 50000}, 1e6, 1000)).run_length();
+  EXPECT_EQ(GoertzelBank(test_support::MakeBankConfig({50000, 90000}, 1e6, 1000)).run_length(), kGoertzelChunkFrames);
+  EXPECT_EQ(GoertzelBank(test_support::MakeBankConfig({40000, 110000}, 1e6, 1000)).run_length(), kGoertzelChunkFrames);
+  const uint32_t low = GoertzelBank(test_support::MakeBankConfig({1000, 50000}, 1e6, 1000)).run_length();
   EXPECT_GE(low, 63u);
   EXPECT_LT(low, kGoertzelChunkFrames);
-  BankConfig dc = testing::MakeBankConfig({50000}, 1e6, 1000);
+  BankConfig dc = test_support::MakeBankConfig({50000}, 1e6, 1000);
   dc.emitter[0].frequency_word = 0;
   EXPECT_EQ(GoertzelBank(dc).run_length(), 63u);
 }
@@ -133,7 +133,7 @@ TEST(GoertzelBank, MatchedWorstCaseAtTheLongestRunNoWrap) {
   while (HeadroomRunLength(MakeResonatorCoefficient(word), kGoertzelChunkFrames) < kGoertzelChunkFrames)
     word += 1u << 16;
   const uint32_t n = 40 * kGoertzelChunkFrames;
-  BankConfig config = testing::MakeBankConfig({1000}, 1e6, n);
+  BankConfig config = test_support::MakeBankConfig({1000}, 1e6, n);
   config.emitter[0].frequency_word = word;
   GoertzelBank bank(config);
   ASSERT_EQ(bank.run_length(), kGoertzelChunkFrames);
@@ -146,7 +146,7 @@ TEST(GoertzelBank, MatchedWorstCaseAtTheLongestRunNoWrap) {
     const bool negative = u[kGoertzelChunkFrames - 1 - t % kGoertzelChunkFrames] < 0;
     for (auto& v : frames[t].ch) v = negative ? 32767 : -32768;  // x 2^5 = -2^20 where U > 0
   }
-  const auto windows = testing::RunBank(bank, frames, 512);
+  const auto windows = test_support::RunBank(bank, frames, 512);
   ASSERT_EQ(windows.size(), 1u);
   const double w = 2 * M_PI * word / 4294967296.0;
   std::complex<double> exact = 0;

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "../support/test_signal.h"
-#include "demod_test_util.h"
+#include "support/test_signal.h"
+#include "support/demod_test_util.h"
 
 namespace vlp::demod {
 namespace {
@@ -16,13 +16,13 @@ double Amplitude(const IqLowpassDemodulator& d, size_t k, size_t c) {
 
 TEST(IqLowpassDemodulator, GivesTheAmplitudeEverySampleAfterSettling) {
   const double fs = 1e6;
-  testing::SignalSpec s;
-  s.tones = {testing::UniformTone(50000, 3000, 0.2), testing::UniformTone(70000, 1000, 1.0)};
+  test_support::SignalSpec s;
+  s.tones = {test_support::UniformTone(50000, 3000, 0.2), test_support::UniformTone(70000, 1000, 1.0)};
   for (double& d : s.dc) d = 5000;
-  const auto frames = testing::MakeSignal(s, 40000);
+  const auto frames = test_support::MakeSignal(s, 40000);
   // 2^10-sample poles: the 20 kHz neighbour and DC sit ~2 decades above the
   // corner (155 Hz): -80 dB after two poles.
-  IqLowpassDemodulator d(testing::MakeBankConfig({50000, 70000}, fs, 1000), 10);
+  IqLowpassDemodulator d(test_support::MakeBankConfig({50000, 70000}, fs, 1000), 10);
   d.Process(frames.data(), 20000);  // ~20 time constants
   // From then on every sample carries a valid estimate.
   for (size_t t = 20000; t < frames.size(); ++t) {
@@ -37,13 +37,13 @@ TEST(IqLowpassDemodulator, GivesTheAmplitudeEverySampleAfterSettling) {
 
 TEST(IqLowpassDemodulator, FollowsAStepInAmplitude) {
   const double fs = 1e6;
-  testing::SignalSpec low, high;
-  low.tones = {testing::UniformTone(50000, 1000)};
-  high.tones = {testing::UniformTone(50000, 2000)};
-  auto a = testing::MakeSignal(low, 20000);
-  const auto b = testing::MakeSignal(high, 20000, 20000);
+  test_support::SignalSpec low, high;
+  low.tones = {test_support::UniformTone(50000, 1000)};
+  high.tones = {test_support::UniformTone(50000, 2000)};
+  auto a = test_support::MakeSignal(low, 20000);
+  const auto b = test_support::MakeSignal(high, 20000, 20000);
   a.insert(a.end(), b.begin(), b.end());
-  IqLowpassDemodulator d(testing::MakeBankConfig({50000}, fs, 1000), 8);
+  IqLowpassDemodulator d(test_support::MakeBankConfig({50000}, fs, 1000), 8);
   d.Process(a.data(), 20000);
   EXPECT_NEAR(Amplitude(d, 0, 0), 1000, 5);
   d.Process(a.data() + 20000, 256);  // one time constant of each pole

@@ -6,8 +6,8 @@
 #include <complex>
 #include <cstdio>
 
-#include "../support/test_signal.h"
-#include "demod_test_util.h"
+#include "support/test_signal.h"
+#include "support/demod_test_util.h"
 #include "vlp/demod/goertzel_bank.h"
 #include "vlp/demod/iq_demodulator_bank.h"
 
@@ -57,14 +57,14 @@ TYPED_TEST_SUITE(TaperedBankTest, Banks);
 TYPED_TEST(TaperedBankTest, MatchesWeightedDoubleReference) {
   const double fs = 1e6, f = 50000;
   const uint32_t n = 10000;
-  testing::SignalSpec s;
-  s.tones = {testing::UniformTone(f, 1000, 0.7)};
+  test_support::SignalSpec s;
+  s.tones = {test_support::UniformTone(f, 1000, 0.7)};
   s.noise_rms = 3;
-  const auto frames = testing::MakeSignal(s, n);
-  auto config = testing::MakeBankConfig({f}, fs, n);
+  const auto frames = test_support::MakeSignal(s, n);
+  auto config = test_support::MakeBankConfig({f}, fs, n);
   config.taper_permille = 100;
   auto bank = std::make_unique<TypeParam>(config);
-  const auto windows = testing::RunBank(*bank, frames, 333);
+  const auto windows = test_support::RunBank(*bank, frames, 333);
   ASSERT_EQ(windows.size(), 1u);
   std::complex<double> ref[kChannels];
   double weight_sum = 0;
@@ -85,16 +85,16 @@ TYPED_TEST(TaperedBankTest, TaperRemovesOffBinNeighbourLeakage) {
   const double fs = 1e6;
   const uint32_t n = 10000;
   for (double ppm : {-50.0, 50.0}) {
-    testing::SignalSpec s;
-    s.tones = {testing::UniformTone(50000 * (1 + ppm * 1e-6), 20000)};
-    auto config = testing::MakeBankConfig({50000, 70000}, fs, n);
+    test_support::SignalSpec s;
+    s.tones = {test_support::UniformTone(50000 * (1 + ppm * 1e-6), 20000)};
+    auto config = test_support::MakeBankConfig({50000, 70000}, fs, n);
     config.taper_permille = 100;
     auto bank = std::make_unique<TypeParam>(config);
-    const auto windows = testing::RunBank(*bank, testing::MakeSignal(s, 3 * n));
+    const auto windows = test_support::RunBank(*bank, test_support::MakeSignal(s, 3 * n));
     double worst = -300;
     for (const WindowResult& w : windows) {
-      const double main = testing::AmplitudeOf(w.emitter[0].channel[0], 1, 1);
-      const double leak = testing::AmplitudeOf(w.emitter[1].channel[0], 1, 1);
+      const double main = test_support::AmplitudeOf(w.emitter[0].channel[0], 1, 1);
+      const double leak = test_support::AmplitudeOf(w.emitter[1].channel[0], 1, 1);
       worst = std::max(worst, 20 * std::log10(leak / main + 1e-30));
     }
     std::printf("taper 10%%, clock %+.0f ppm: neighbour leakage %.1f dB\n", ppm, worst);

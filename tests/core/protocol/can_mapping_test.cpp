@@ -104,8 +104,22 @@ TEST(CanMapping, ClassicFramesPerWindow) {
   frames.clear();
   EncodeCanWindow(Window(8, 1), true, kDefaultCanBase, [&](const CanFrame& f) { frames.push_back(f); });
   EXPECT_EQ(frames.size(), 4u);  // header + 3 + 3 + 2 emitters
-  EXPECT_EQ(CanFdLength(62), 64);
-  EXPECT_EQ(CanFdLength(9), 12);
+}
+
+// Every FD frame has the length firmware/can/vlp.dbc declares (issue 13, bug
+// 6: a config with K < 8 and a last FdEmitters frame with < 3 records were
+// sent shorter, which DBC clients reject).
+TEST(CanMapping, FdFramesHaveTheDbcLengths) {
+  for (uint8_t k = 0; k <= kMaxEmitters; ++k) {
+    std::vector<CanFrame> frames;
+    auto push = [&](const CanFrame& f) { frames.push_back(f); };
+    EncodeCanConfig(Config(k), true, kDefaultCanBase, push);
+    EncodeCanWindow(Window(k, 1), true, kDefaultCanBase, push);
+    for (const CanFrame& f : frames) {
+      const uint32_t off = f.id - kDefaultCanBase;
+      EXPECT_EQ(f.size, off == kCanFdWindow ? 24 : 64) << int(k) << " id " << f.id;
+    }
+  }
 }
 
 }  // namespace

@@ -5,7 +5,6 @@
 
 #include "vlp/common/error.h"
 #include "vlp/decode/candump.h"
-#include "vlp/decode/replay_csv.h"
 #include "vlp/decode/stream_decode.h"
 #include "vlp/protocol/can_mapping.h"
 #include "vlp/protocol/uart_link.h"
@@ -44,24 +43,10 @@ void AppendPacket(std::string& s, const uint8_t* frame, size_t n) {
 }
 
 const char* kExpected =
-    "window,t_s,emitter,frequency_hz,x_mm,y_mm,amplitude,snr_db,flags\n"
-    "3,0.003000000,1,50000.000000,1.234567,-0.000089,1000.00390625,45.67,0\n"
-    "3,0.003000000,7,70000.500000,-4.500000,4.500000,0.01171875,-0.05,6\n";
-
-TEST(ReplayCsv, ExactDecimalForms) {
-  ReplayRow row;
-  row.window = 12;
-  row.first_sample = 12 * 10000;
-  row.sample_rate_hz = 1000000;
-  row.emitter = 2;
-  row.frequency_mhz = 6000000;
-  row.x_nm = -1;
-  row.y_nm = 2147483647;
-  row.amplitude_q8 = 1;
-  row.snr_cb = -32768;
-  row.flags = 15;
-  EXPECT_EQ(FormatReplayRow(row), "12,0.120000000,2,6000.000000,-0.000001,2147.483647,0.00390625,-327.68,15");
-}
+    "window,t_s,emitter,frequency_hz,x_mm,y_mm,amplitude,snr_db,flags,first_sample,clipped_samples,"
+    "missing_samples,overruns_total\n"
+    "3,0.003000000,1,50000.000,1.234567,-0.000089,1000.00390625,45.67,0,3000,0,0,4\n"
+    "3,0.003000000,7,70000.500,-4.500000,4.500000,0.01171875,-0.05,6,3000,0,0,4\n";
 
 TEST(DecodeUart, StreamToReplayCsv) {
   std::string bytes;

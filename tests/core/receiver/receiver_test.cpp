@@ -7,8 +7,8 @@
 #include <cstring>
 #include <vector>
 
-#include "../demod/demod_test_util.h"
-#include "../support/test_signal.h"
+#include "support/demod_test_util.h"
+#include "support/test_signal.h"
 #include "vlp/demod/goertzel_bank.h"
 #include "vlp/demod/iq_demodulator_bank.h"
 
@@ -20,15 +20,15 @@ using Ring = SampleRing<kBlock, 2>;
 
 ReceiverConfig MakeConfig() {
   ReceiverConfig cfg;
-  cfg.bank = testing::MakeBankConfig({50000, 70000}, 1e6, 2000);
+  cfg.bank = test_support::MakeBankConfig({50000, 70000}, 1e6, 2000);
   cfg.bank.clip_low = -2048;
   cfg.bank.clip_high = 2047;
   return cfg;
 }
 
 std::vector<AdcFrame> Signal(size_t n) {
-  testing::SignalSpec s;
-  testing::Tone a, b;
+  test_support::SignalSpec s;
+  test_support::Tone a, b;
   a.frequency_hz = 50000;
   b.frequency_hz = 70000;
   const double wa[4] = {400, 100, 200, 200}, wb[4] = {200, 200, 100, 400};
@@ -36,7 +36,7 @@ std::vector<AdcFrame> Signal(size_t n) {
   std::memcpy(b.amplitude, wb, sizeof wb);
   s.tones = {a, b};
   s.noise_rms = 2;
-  return testing::MakeSignal(s, n);
+  return test_support::MakeSignal(s, n);
 }
 
 bool SameMeasurement(const Measurement& a, const Measurement& b) {
@@ -121,6 +121,35 @@ TYPED_TEST(ReceiverTest, ClippedSamplesAreCountedAndFlagged) {
   EXPECT_EQ(out[1].clipped_samples, 1u);
   EXPECT_EQ(out[0].emitter[1].flags & kFlagClipped, 0);
   EXPECT_NE(out[1].emitter[1].flags & kFlagClipped, 0);
+}
+
+// Two spots through the whole chain on the default 9 mm PSD: emitter 1 at
+// x = 6 mm (off the PSD: two anodes see the tone in antiphase, eqs. (1)-(2)
+// beyond 1), emitter 2 at x = 4.4 mm (inside). Anode weights are the
+// pin-cushion split (1 +- 2x/L)/4 at y = 0, times 1200 LSB.
+TYPED_TEST(ReceiverTest, SpotOffThePsdIsFlagged) {
+  test_support::SignalSpec s;
+  test_support::Tone a, b;
+  a.frequency_hz = 50000;
+  b.frequency_hz = 70000;
+  const double u_off = 2 * 6.0 / 9.0, u_in = 2 * 4.4 / 9.0;
+  const double w_off[4] = {300 * (1 - u_off), 300 * (1 + u_off), 300 * (1 + u_off), 300 * (1 - u_off)};
+  const double w_in[4] = {300 * (1 - u_in), 300 * (1 + u_in), 300 * (1 + u_in), 300 * (1 - u_in)};
+  std::memcpy(a.amplitude, w_off, sizeof w_off);
+  std::memcpy(b.amplitude, w_in, sizeof w_in);
+  s.tones = {a, b};
+  s.noise_rms = 2;
+  const auto frames = test_support::MakeSignal(s, 4000);
+  std::vector<Measurement> out;
+  auto rx = std::make_unique<Receiver<TypeParam>>(MakeConfig());
+  rx->Process(frames.data(), frames.size(), [&](const Measurement& m) { out.push_back(m); });
+  ASSERT_EQ(out.size(), 2u);
+  for (const Measurement& m : out) {
+    EXPECT_EQ(m.emitter[0].flags, kFlagOffPsd);
+    EXPECT_NEAR(m.emitter[0].x_nm, 6000000, 20000);
+    EXPECT_EQ(m.emitter[1].flags, 0);
+    EXPECT_NEAR(m.emitter[1].x_nm, 4400000, 20000);
+  }
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "vlp/common/data_dir.h"
+
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -39,8 +41,7 @@ TEST(PacketLink, DeliveryRatioAndRequiredErrorRateInvertEachOther) {
 
 // The paper's own numbers (reference/seed002_headline_numbers.csv).
 std::map<std::string, double> HeadlineNumbers() {
-  const char* shared = std::getenv("VLP_SHARED_DIR");
-  const std::string path = std::string(shared ? shared : "../shared") + "/reference/seed002_headline_numbers.csv";
+  const std::string path = vlp::DataPath("reference/seed002_headline_numbers.csv");
   std::ifstream in(path);
   std::map<std::string, double> out;
   std::string line;

@@ -5,23 +5,24 @@
 #include <cmath>
 
 #include "vlp/boundaries/packet_link.h"
+#include "vlp/geometry/angle_units.h"
 #include "vlp/sim/lambertian.h"
 
 namespace vlp::boundaries {
 namespace {
 
-constexpr double kRad = M_PI / 180.0;
+using vlp::geometry::kRadiansPerDegree;
 
 // The paper's LED2 and PD (Table 2) at 1 m, noise of Table 4.
 LinkBudget PaperLink() { return PaperTableTwoLink(1.04e-12, 1.0); }
 
 TEST(ThresholdAngle, PaperLinkIsTableTwo) {
   const LinkBudget l = PaperLink();
-  EXPECT_NEAR(l.half_power_angle_rad, 38 * kRad, 1e-15);
+  EXPECT_NEAR(l.half_power_angle_rad, 38 * kRadiansPerDegree, 1e-15);
   EXPECT_EQ(l.transmit_power_w, 0.055);
   EXPECT_EQ(l.detector_area_m2, 1e-4);
   EXPECT_EQ(l.concentrator_index, 1.5);
-  EXPECT_NEAR(l.field_of_view_rad, 90 * kRad, 1e-15);
+  EXPECT_NEAR(l.field_of_view_rad, 90 * kRadiansPerDegree, 1e-15);
 }
 
 TEST(ThresholdAngle, OnAxisPowerIsEquationOne) {
@@ -30,9 +31,9 @@ TEST(ThresholdAngle, OnAxisPowerIsEquationOne) {
   const double g = 1.5 * 1.5;  // n^2 / sin^2(90 deg)
   EXPECT_NEAR(ReceivedPower(l, 0.0), l.transmit_power_w * (m + 1) / (2 * M_PI) * l.detector_area_m2 * g, 1e-18);
   // Off axis: d = h / cos(phi), cos^m(phi) at the LED and cos(phi) at the receiver.
-  const double phi = 30 * kRad;
+  const double phi = 30 * kRadiansPerDegree;
   EXPECT_NEAR(ReceivedPower(l, phi) / ReceivedPower(l, 0.0), std::pow(std::cos(phi), m + 3), 1e-12);
-  EXPECT_EQ(ReceivedPower(l, 30 * kRad, 65 * kRad), 0.0);  // the ray beyond the 90 deg field of view
+  EXPECT_EQ(ReceivedPower(l, 30 * kRadiansPerDegree, 65 * kRadiansPerDegree), 0.0);  // the ray beyond the 90 deg field of view
 }
 
 TEST(ThresholdAngle, MeetsTheRequiredSnrExactlyAndMatchesEquationThirteen) {
@@ -57,14 +58,14 @@ TEST(ThresholdAngle, TiltAwayShrinksTheFootprintAndTowardsMovesItsPeak) {
   const LinkBudget l = PaperLink();
   const double required = RequiredSnr(0.8, 12);
   const double level = ThresholdAngle(l, required);
-  const double away = ThresholdAngle(l, required, 12 * kRad);
+  const double away = ThresholdAngle(l, required, 12 * kRadiansPerDegree);
   EXPECT_LT(away, level);
-  EXPECT_NEAR(LinkSnr(l, away, 12 * kRad) / required, 1.0, 1e-9);
+  EXPECT_NEAR(LinkSnr(l, away, 12 * kRadiansPerDegree) / required, 1.0, 1e-9);
   // Tilted towards the LED, the strongest point is at phi = 12 deg and the
   // boundary on that side lies further out than for a level receiver.
-  const double towards = ThresholdAngle(l, required, -12 * kRad);
+  const double towards = ThresholdAngle(l, required, -12 * kRadiansPerDegree);
   EXPECT_GT(towards, level);
-  EXPECT_NEAR(LinkSnr(l, towards, -12 * kRad) / required, 1.0, 1e-9);
+  EXPECT_NEAR(LinkSnr(l, towards, -12 * kRadiansPerDegree) / required, 1.0, 1e-9);
 }
 
 TEST(ThresholdAngle, NoFootprintWhenEvenTheAxisFallsShortAndTheFieldOfViewCaps) {
@@ -74,10 +75,10 @@ TEST(ThresholdAngle, NoFootprintWhenEvenTheAxisFallsShortAndTheFieldOfViewCaps) 
   EXPECT_TRUE(std::isnan(ThresholdAngle(l, RequiredSnr(0.8, 12))));
   EXPECT_TRUE(std::isnan(ThresholdAngleClosedForm(l, RequiredSnr(0.8, 12))));
   l = PaperLink();
-  l.field_of_view_rad = 20 * kRad;  // plenty of power, a narrow receiver
-  EXPECT_NEAR(ThresholdAngle(l, 1.0), 20 * kRad, 1e-9);
-  EXPECT_NEAR(ThresholdAngleClosedForm(l, 1.0), 20 * kRad, 1e-12);
-  EXPECT_NEAR(FootprintRadius(l, 45 * kRad), l.height_m, 1e-12);
+  l.field_of_view_rad = 20 * kRadiansPerDegree;  // plenty of power, a narrow receiver
+  EXPECT_NEAR(ThresholdAngle(l, 1.0), 20 * kRadiansPerDegree, 1e-9);
+  EXPECT_NEAR(ThresholdAngleClosedForm(l, 1.0), 20 * kRadiansPerDegree, 1e-12);
+  EXPECT_NEAR(FootprintRadius(l, 45 * kRadiansPerDegree), l.height_m, 1e-12);
 }
 
 }  // namespace

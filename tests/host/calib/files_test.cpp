@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "vlp/calib/calibration_file.h"
 #include "vlp/calib/obs_from_replay.h"
 #include "vlp/calib/observations_file.h"
 #include "vlp/calib/site_file.h"
@@ -15,11 +16,51 @@ std::string Temp(const std::string& name) { return test_support::TempPath(name);
 void Write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
 const char* kSite =
-    "[psd]\nsize_x_mm = 9.0\nsize_y_mm = 9.0\n"
+    "[psd]\nlength_x_mm = 9.0\nlength_y_mm = 9.0\n"
     "[lens]\nf_nominal_mm = 8.0\n"
     "[misalignment]\nbound_deg = 2.0\n"
     "[calibration]\nimpact_sigma_mm = 0.02\nrobust_loss = \"huber\"\n"
     "[[emitter]]\nid = 2\nx_mm = 0.0\ny_mm = 0.0\nz_mm = 2900.0\ntolerance_mm = 20.0\n";
+
+const char* kCalibWithoutPsd =
+    "[receiver]\nf_mm = 8.0\ncx_mm = 0.0\ncy_mm = 0.0\nk1_per_mm2 = 0.0\nalpha_deg = 0.0\nbeta_deg = 0.0\n"
+    "gamma_deg = 0.0\nplane_z_mm = 100.0\n";
+const char* kCalibEmitter = "[[emitter]]\nid = 2\nx_mm = 0.0\ny_mm = 0.0\nz_mm = 2900.0\n";
+
+TEST(CalibrationFile, PsdLengthRoundTripsAndAnOldFileStillReads) {
+  const std::string path = Temp("psd_calib.toml");
+  Write(path, std::string(kCalibWithoutPsd) + kCalibEmitter);  // written before the keys existed
+  Calibration c = ReadCalibration(path);
+  EXPECT_FALSE(c.HasPsdLength());
+  WriteCalibration(path, c);  // and written back without them
+  EXPECT_FALSE(ReadCalibration(path).HasPsdLength());
+  c.psd_length_x_mm = 9.0;
+  c.psd_length_y_mm = 4.5;
+  WriteCalibration(path, c);
+  const Calibration back = ReadCalibration(path);
+  EXPECT_EQ(back.psd_length_x_mm, 9.0);
+  EXPECT_EQ(back.psd_length_y_mm, 4.5);
+}
+
+TEST(CalibrationFile, PsdLengthIsBothOrNeitherAndPositive) {
+  const std::string path = Temp("psd_bad_calib.toml");
+  const auto error_of = [&](const std::string& keys) -> std::string {
+    Write(path, std::string(kCalibWithoutPsd) + keys + kCalibEmitter);
+    try {
+      ReadCalibration(path);
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_NE(error_of("psd_length_x_mm = 9.0\n").find(":10: [receiver] psd_length_x_mm: psd_length_x_mm and "
+                                                     "psd_length_y_mm go together"),
+            std::string::npos)
+      << error_of("psd_length_x_mm = 9.0\n");
+  EXPECT_NE(error_of("psd_length_x_mm = 9.0\npsd_length_y_mm = -1.0\n").find("psd_length_y_mm: must be > 0"),
+            std::string::npos);
+  EXPECT_EQ(error_of("psd_length_x_mm = 9.0\npsd_length_y_mm = 9.0\n"), "no error");
+}
 
 TEST(SiteFile, ReadsAndDefaults) {
   Write(Temp("site.toml"), kSite);
@@ -37,14 +78,39 @@ TEST(SiteFile, UnknownAndMissingKeysNameFileAndKey) {
     ReadSite(path);
     FAIL();
   } catch (const Error& e) {
-    EXPECT_EQ(std::string(e.what()), path + ": unknown key [emitter] colour");
+    EXPECT_EQ(std::string(e.what()), path + ":17: [emitter #1] colour: unknown key");
   }
-  Write(path, "[psd]\nsize_x_mm = 9.0\n");
+  Write(path, "[psd]\nlength_x_mm = 9.0\n");
   try {
     ReadSite(path);
     FAIL();
   } catch (const Error& e) {
-    EXPECT_EQ(std::string(e.what()), path + ": missing key [psd] size_y_mm");
+    EXPECT_EQ(std::string(e.what()), path + ":1: [psd] length_y_mm: missing");
+  }
+}
+
+TEST(SiteFile, TheOldPsdKeyNamesStillRead) {
+  std::string old = kSite;
+  old.replace(old.find("length_x_mm"), 11, "size_x_mm");
+  old.replace(old.find("length_y_mm"), 11, "size_y_mm");
+  Write(Temp("old_site.toml"), old);
+  testing::internal::CaptureStderr();
+  const Site s = ReadSite(Temp("old_site.toml"));
+  const std::string warning = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(s.psd_size_x_mm, 9.0);
+  EXPECT_EQ(s.psd_size_y_mm, 9.0);
+  EXPECT_NE(warning.find("size_x_mm: renamed length_x_mm"), std::string::npos) << warning;
+}
+
+TEST(SiteFile, AFloatWhereAnIntegerBelongsIsRefused) {
+  Write(Temp("float_site.toml"), std::string(kSite).replace(std::string(kSite).find("[calibration]\n"), 14,
+                                                             "[calibration]\nstarts = 1e300\n"));
+  try {
+    ReadSite(Temp("float_site.toml"));
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("[calibration] starts: must be an integer, not a float"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -72,9 +138,9 @@ TEST(ObsFromReplay, GroupsWindowsByTruePoseAndAveragesValidRows) {
         "2,0.2,2,0,0,0,0,500,20,100,-90,0,0\n2,0.2,4,0,0,0,0,500,20,100,-90,0,0\n");
   Write(Temp("replay.csv"),
         "window,t_s,emitter,frequency_hz,x_mm,y_mm,amplitude,snr_db,flags\n"
-        "0,0,2,5e4,1.0,2.0,1,60,0\n0,0,4,7e4,3.0,3.0,1,60,0\n"
-        "1,0.1,2,5e4,2.0,4.0,1,60,0\n1,0.1,4,7e4,9.0,9.0,1,60,1\n"
-        "2,0.2,2,5e4,0.5,0.5,1,60,0\n2,0.2,4,7e4,nan,nan,1,60,2\n");
+        "0,0,2,50000,1.0,2.0,1,60,0\n0,0,4,70000,3.0,3.0,1,60,0\n"
+        "1,0.1,2,50000,2.0,4.0,1,60,0\n1,0.1,4,70000,9.0,9.0,1,60,1\n"
+        "2,0.2,2,50000,0.5,0.5,1,60,0\n2,0.2,4,70000,0,0,1,60,10\n");
   ObsFromReplayOptions options;
   options.sigma_xy_mm = 1.0;
   const auto positions = ObservationsFromReplay(Temp("replay.csv"), Temp("truth.csv"), options);

@@ -2,19 +2,27 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
 
 #include "vlp/common/error.h"
+#include "vlp/geometry/angle_units.h"
 #include "vlp/geometry/receiver_model.h"
+#include "support/run_command.h"
 
 namespace vlp::calib {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+using vlp::geometry::kRadiansPerDegree;
 
 struct Truth {
   geometry::ReceiverIntrinsics<double> in{8.12, 0.08, -0.05, 1.2e-3, 0.0};
-  geometry::Misalignment<double> mis{0.5 * kDeg, -0.7 * kDeg, 0.3 * kDeg};
+  geometry::Misalignment<double> mis{0.5 * kRadiansPerDegree, -0.7 * kRadiansPerDegree, 0.3 * kRadiansPerDegree};
   double e2[3] = {0.0, 0.0, 2900.0};
   double e4[3] = {600.0, 600.0, 2910.0};
 };
@@ -27,7 +35,7 @@ std::vector<CalibrationPosition> Observe(const Truth& t, double sigma_xy, double
   for (int n = 0; n < 6; ++n) {
     CalibrationPosition p{"p" + std::to_string(n), xy[n][0], xy[n][1], 100.0, yaw_deg[n], sigma_xy, 0.0,
                           sigma_yaw_deg, {}};
-    const geometry::Pose<double> pose{xy[n][0], xy[n][1], 100.0, yaw_deg[n] * kDeg, 0, 0};
+    const geometry::Pose<double> pose{xy[n][0], xy[n][1], 100.0, yaw_deg[n] * kRadiansPerDegree, 0, 0};
     for (auto [id, e] : {std::pair<const char*, const double*>{"2", t.e2}, {"4", t.e4}}) {
       PsdImpact i{id, 0, 0};
       EXPECT_TRUE(geometry::ProjectToPsd(t.in, t.mis, pose, e, &i.x_mm, &i.y_mm));
@@ -73,6 +81,9 @@ TEST(WeakCalibration, NoiseFreeDataRecoverAll13Parameters) {
   }
   EXPECT_LT(c.reprojection_rms_um, 1e-6);
   EXPECT_NEAR(c.plane_z_mm, 100.0, 1e-12);
+  // The PSD it was calibrated for goes into calib.toml (locate checks it).
+  EXPECT_EQ(c.psd_length_x_mm, PaperSite(t).psd_size_x_mm);
+  EXPECT_EQ(c.psd_length_y_mm, PaperSite(t).psd_size_y_mm);
 }
 
 TEST(WeakCalibration, RecoversWithPosePriorsAndNoise) {
@@ -94,14 +105,60 @@ TEST(WeakCalibration, RecoversWithPosePriorsAndNoise) {
   EXPECT_GT(c.emitters[0].sigma_mm[0], 0.0);
 }
 
+// Every number of the result, as bits.
+std::vector<double> AllNumbers(const WeakCalibrationResult& r) {
+  const Calibration& c = r.calibration;
+  std::vector<double> v = {c.intrinsics.f_mm, c.intrinsics.cx_mm, c.intrinsics.cy_mm, c.intrinsics.k1,
+                           c.misalignment.alpha_rad, c.misalignment.beta_rad, c.misalignment.gamma_rad,
+                           c.sigma_f_mm, c.sigma_cx_mm, c.sigma_cy_mm, c.sigma_k1, c.sigma_alpha_deg,
+                           c.sigma_beta_deg, c.sigma_gamma_deg, c.reprojection_rms_um, c.plane_z_mm,
+                           r.scaled_condition_number};
+  for (const auto& e : c.emitters) v.insert(v.end(), {e.xyz_mm[0], e.xyz_mm[1], e.xyz_mm[2], e.sigma_mm[0],
+                                                      e.sigma_mm[1], e.sigma_mm[2]});
+  v.insert(v.end(), r.start_costs.begin(), r.start_costs.end());
+  return v;
+}
+
+// Run by the next test in a child process (skipped otherwise): prints every
+// number of a calibration with 1-sigma, as exact bits.
+TEST(WeakCalibration, PrintNumbersForTheNextTest) {
+  if (std::getenv("VLP_PRINT_CALIBRATION") == nullptr) GTEST_SKIP() << "helper of BitIdenticalWhateverTheAllocator";
+  const Truth t;
+  Site site = PaperSite(t);
+  site.emitter_prior = true;
+  for (double v : AllNumbers(CalibrateWeak(site, Observe(t, 5.0, 1.0)))) std::printf("%a\n", v);
+}
+
+// The result does not depend on where the allocator puts things:
+// ceres::Covariance orders its columns by the parameter blocks' addresses, and
+// with blocks on the stack and in separate heap nodes the 1-sigma values
+// changed in their last bits with glibc's malloc settings (and heap history).
+TEST(WeakCalibration, BitIdenticalWhateverTheAllocator) {
+  std::string first;
+  for (const char* tunables : {"", "glibc.malloc.tcache_count=0",
+                               "glibc.malloc.mmap_threshold=0:glibc.malloc.tcache_count=0"}) {
+    std::string out, err;
+    ASSERT_EQ(test_support::RunCommand(std::string("VLP_PRINT_CALIBRATION=1 GLIBC_TUNABLES=") + tunables +
+                                           " /proc/" + std::to_string(::getpid()) +
+                                           "/exe --gtest_filter=WeakCalibration.PrintNumbersForTheNextTest",
+                                       &out, &err),
+              0)
+        << err;
+    const std::string numbers = out.substr(0, out.find("[       OK ]"));
+    ASSERT_NE(numbers.find("0x"), std::string::npos) << out;
+    if (first.empty()) first = numbers;
+    EXPECT_EQ(numbers, first) << "GLIBC_TUNABLES=" << tunables;
+  }
+}
+
 TEST(WeakCalibration, BoundsAreRespectedAndReported) {
   Truth t;
-  t.mis.beta_rad = -3.0 * kDeg;  // outside the +-2 deg box
+  t.mis.beta_rad = -3.0 * kRadiansPerDegree;  // outside the +-2 deg box
   const Site site = PaperSite(t);
   const auto result = CalibrateWeak(site, Observe(t, 0.0, 0.0));
   const Calibration& c = result.calibration;
-  EXPECT_GE(c.misalignment.beta_rad, -2.0 * kDeg - 1e-12);
-  EXPECT_LE(std::abs(c.misalignment.alpha_rad), 2.0 * kDeg + 1e-12);
+  EXPECT_GE(c.misalignment.beta_rad, -2.0 * kRadiansPerDegree - 1e-12);
+  EXPECT_LE(std::abs(c.misalignment.alpha_rad), 2.0 * kRadiansPerDegree + 1e-12);
   EXPECT_GE(c.intrinsics.f_mm, 7.5);
   EXPECT_LE(c.intrinsics.f_mm, 8.5);
   for (const auto& e : c.emitters) {

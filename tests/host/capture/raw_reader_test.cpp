@@ -6,7 +6,9 @@
 #include "vlp/capture/open_capture.h"
 #include "vlp/capture/raw_reader.h"
 #include "vlp/common/error.h"
+#include "support/doc_key_table.h"
 #include "support/temp_path.h"
+#include "vlp/common/toml_reader.h"
 #include "wav_bytes.h"
 
 namespace vlp::capture {
@@ -29,7 +31,7 @@ class RawFiles : public ::testing::Test {
 
 std::string Frames(int n) {
   std::string s;
-  for (int i = 0; i < 4 * n; ++i) testing::Put16(s, static_cast<uint16_t>(i - 100));
+  for (int i = 0; i < 4 * n; ++i) test_support::Put16(s, static_cast<uint16_t>(i - 100));
   return s;
 }
 
@@ -38,7 +40,7 @@ TEST_F(RawFiles, ReadsLittleEndianWithSidecar) {
   Write("a.raw.toml", "sample_rate_hz = 250000\nchannels = 4\n");
   auto r = OpenCapture(p);
   EXPECT_EQ(r->sample_rate_hz(), 250000.0);
-  EXPECT_EQ(r->total_frames(), 10u);
+  EXPECT_EQ(r->total_frames(), std::optional<uint64_t>(10));
   AdcFrame f[16];
   EXPECT_EQ(r->Read(f, 3), 3u);
   EXPECT_EQ(r->Read(f + 3, 16), 7u);
@@ -63,18 +65,25 @@ TEST_F(RawFiles, BadInputs) {
   EXPECT_NE(ErrorOf(p, 1e6).find("truncated raw capture"), std::string::npos);
   const std::string q = Write("s.raw", Frames(3));
   Write("s.raw.toml", "sample_rate_hz = 1e6\nchannels = 4.9995e22\n");  // found by raw_reader_fuzzer
-  EXPECT_NE(ErrorOf(q, std::nullopt).find("channels must be an integer"), std::string::npos);
+  EXPECT_NE(ErrorOf(q, std::nullopt).find("s.raw.toml:2: channels: must be an integer, not a float"), std::string::npos);
   Write("s.raw.toml", "sample_rate_hz = 1e6\nchannels = 2\n");
-  EXPECT_NE(ErrorOf(q, std::nullopt).find("channels = 2; need 4"), std::string::npos);
+  EXPECT_NE(ErrorOf(q, std::nullopt).find("s.raw.toml:2: channels: 2; need 4"), std::string::npos);
   Write("s.raw.toml", "sample_rate_hz = 1e6\nrate = 3\n");
-  EXPECT_NE(ErrorOf(q, std::nullopt).find("unknown key 'rate'"), std::string::npos);
+  EXPECT_NE(ErrorOf(q, std::nullopt).find("rate: unknown key"), std::string::npos);
   Write("s.raw.toml", "channels = 4\n");
-  EXPECT_NE(ErrorOf(q, std::nullopt).find("missing key 'sample_rate_hz'"), std::string::npos);
+  EXPECT_NE(ErrorOf(q, std::nullopt).find("s.raw.toml:1: sample_rate_hz: missing"), std::string::npos);
   Write("s.raw.toml", "sample_rate_hz = [\n");
-  EXPECT_NE(ErrorOf(q, std::nullopt).find("TOML error"), std::string::npos);
+  EXPECT_NE(ErrorOf(q, std::nullopt).find("s.raw.toml:1: not valid TOML"), std::string::npos);
   EXPECT_NE(ErrorOf(test_support::TempPath("none.wav"), std::nullopt).find("no such file"), std::string::npos);
   const std::string x = Write("x.flac", "x");
   EXPECT_NE(ErrorOf(x, std::nullopt).find("unknown capture type"), std::string::npos);
+}
+
+TEST(RawSidecarDoc, CaptureFormatPageListsExactlyTheKeysTheReaderKnows) {
+  const auto keys = test_support::ReadDocKeyTable(VLP_SOURCE_DIR "/docs/capture-format.md");
+  const TomlDocument doc = TomlDocument::Parse(test_support::TomlFromDocKeys(keys), "capture-format.md examples");
+  EXPECT_EQ(ParseRawSidecar(doc).sample_rate_hz, 1e6);
+  EXPECT_EQ(doc.KeysAskedFor(), test_support::DocKeyNames(keys));
 }
 
 }  // namespace

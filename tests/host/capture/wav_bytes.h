@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace vlp::capture::testing {
+namespace vlp::test_support {
 
 inline void Put16(std::string& s, uint16_t v) {
   s.push_back(static_cast<char>(v & 0xFF));
@@ -49,4 +49,4 @@ inline std::string MakeWav(uint16_t tag, uint16_t channels, uint32_t rate, uint1
   return file + body;
 }
 
-}  // namespace vlp::capture::testing
+}  // namespace vlp::test_support

@@ -34,7 +34,7 @@ TEST(WavRoundTrip, WriterOutputReadsBackBitExact) {
   EXPECT_EQ(std::filesystem::file_size(path), 44 + frames * 8);
   auto r = OpenCapture(path);
   EXPECT_EQ(r->sample_rate_hz(), 1000000.0);
-  EXPECT_EQ(r->total_frames(), frames);
+  EXPECT_EQ(r->total_frames(), std::optional<uint64_t>(frames));
   std::vector<AdcFrame> got(frames + 10);
   size_t n = 0;
   while (size_t k = r->Read(got.data() + n, 1000)) n += k;  // odd block size: crosses frames
@@ -45,21 +45,18 @@ TEST(WavRoundTrip, WriterOutputReadsBackBitExact) {
   std::filesystem::remove(path);
 }
 
-TEST(WavRoundTrip, UnclosedWriterIsReportedAsTruncated) {
+TEST(WavRoundTrip, UnclosedWriterIsReadToTheEndWithANote) {
   const std::string path = TempPath("unclosed.wav");
   {
     std::ofstream f(path, std::ios::binary);
     // What a writer that died before Close() leaves: placeholder sizes.
-    std::string s = testing::MakeWav(1, 4, 48000, 16, std::string(80, '\0'));
+    std::string s = test_support::MakeWav(1, 4, 48000, 16, std::string(80, '\0'));
     std::memset(&s[40], 0xFF, 4);
     f << s;
   }
-  try {
-    OpenCapture(path);
-    FAIL() << "expected an error";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
-  }
+  auto r = OpenCapture(path);
+  EXPECT_EQ(r->total_frames(), std::optional<uint64_t>(10));
+  EXPECT_EQ(r->note(), "WAV data size 0xFFFFFFFF is a streaming writer's placeholder; read to the end of the file");
   std::filesystem::remove(path);
 }
 
@@ -69,7 +66,7 @@ TEST(WavRoundTrip, NonIntegerSampleRateIsRefused) {
 
 std::vector<AdcFrame> ReadAll(const std::string& bytes, uint64_t* clamped = nullptr) {
   WavReader r(std::make_unique<std::istringstream>(bytes), "mem.wav");
-  std::vector<AdcFrame> out(r.total_frames());
+  std::vector<AdcFrame> out(r.total_frames().value());
   EXPECT_EQ(r.Read(out.data(), out.size()), out.size());
   if (clamped) *clamped = r.clamped_samples();
   return out;
@@ -86,15 +83,15 @@ TEST(WavFormats, Pcm24And32RoundToNearestAndClamp) {
     d24.push_back(static_cast<char>((u >> 16) & 0xFF));
   }
   uint64_t clamped = 0;
-  auto f24 = ReadAll(testing::MakeWav(1, 4, 1000, 24, d24), &clamped);
+  auto f24 = ReadAll(test_support::MakeWav(1, 4, 1000, 24, d24), &clamped);
   EXPECT_EQ(f24[0].ch[0], 32767);
   EXPECT_EQ(f24[0].ch[1], -32768);
   EXPECT_EQ(f24[0].ch[2], 2);
   EXPECT_EQ(f24[0].ch[3], -2);
   EXPECT_EQ(clamped, 1u);  // 0x7FFFFF/256 rounds to 32768
   const int32_t v32[4] = {100 << 16, -(100 << 16) - (1 << 15), (1 << 15) - 1, INT32_MIN};
-  for (int32_t v : v32) testing::Put32(d32, static_cast<uint32_t>(v));
-  auto f32 = ReadAll(testing::MakeWav(1, 4, 1000, 32, d32), &clamped);
+  for (int32_t v : v32) test_support::Put32(d32, static_cast<uint32_t>(v));
+  auto f32 = ReadAll(test_support::MakeWav(1, 4, 1000, 32, d32), &clamped);
   EXPECT_EQ(f32[0].ch[0], 100);
   EXPECT_EQ(f32[0].ch[1], -101);
   EXPECT_EQ(f32[0].ch[2], 0);
@@ -108,10 +105,10 @@ TEST(WavFormats, FloatScalesBy32768AndClamps) {
   for (float f : v) {
     uint32_t u;
     std::memcpy(&u, &f, 4);
-    testing::Put32(d, u);
+    test_support::Put32(d, u);
   }
   uint64_t clamped = 0;
-  auto f = ReadAll(testing::MakeWav(3, 4, 1000, 32, d), &clamped);
+  auto f = ReadAll(test_support::MakeWav(3, 4, 1000, 32, d), &clamped);
   EXPECT_EQ(f[0].ch[0], 16384);
   EXPECT_EQ(f[0].ch[1], -32768);
   EXPECT_EQ(f[0].ch[2], 32767);
@@ -125,12 +122,12 @@ TEST(WavFormats, FloatScalesBy32768AndClamps) {
 
 TEST(WavFormats, ExtensiblePcmAndFloatAndSkippedChunks) {
   std::string d;
-  for (int i = 0; i < 8; ++i) testing::Put16(d, static_cast<uint16_t>(i * 1000 - 3000));
+  for (int i = 0; i < 8; ++i) test_support::Put16(d, static_cast<uint16_t>(i * 1000 - 3000));
   std::string list = "LIST";
-  testing::Put32(list, 3);
+  test_support::Put32(list, 3);
   list += "abc";
   list.push_back('\0');  // pad byte of an odd chunk
-  auto f = ReadAll(testing::MakeWav(1, 4, 1000, 16, d, list, true, 1));
+  auto f = ReadAll(test_support::MakeWav(1, 4, 1000, 16, d, list, true, 1));
   ASSERT_EQ(f.size(), 2u);
   EXPECT_EQ(f[1].ch[3], 4000);
   std::string df;
@@ -138,9 +135,9 @@ TEST(WavFormats, ExtensiblePcmAndFloatAndSkippedChunks) {
     const float x = 0.25f * i;
     uint32_t u;
     std::memcpy(&u, &x, 4);
-    testing::Put32(df, u);
+    test_support::Put32(df, u);
   }
-  auto g = ReadAll(testing::MakeWav(3, 4, 1000, 32, df, "", true, 3));
+  auto g = ReadAll(test_support::MakeWav(3, 4, 1000, 32, df, "", true, 3));
   EXPECT_EQ(g[0].ch[3], 24576);
 }
 

@@ -1,5 +1,5 @@
 vlp_add_gtest(kernels_tests
-              SOURCES mix_kernel_test.cpp resonator_kernel_test.cpp channel_stats_test.cpp bank_equivalence_test.cpp
+              SOURCES mix_kernel_test.cpp resonate_rotate_kernel_test.cpp front_end_test.cpp bank_equivalence_test.cpp
                       kernel_selection_test.cpp
               LIBS vlp_kernels vlp_core)
 # replay end to end with each kernel set (links the whole replay stack).

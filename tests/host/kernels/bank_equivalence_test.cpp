@@ -1,4 +1,4 @@
-// Whole banks with the AVX2 kernels against the portable banks: identical
+// Whole banks of every kernel set against the portable banks: identical
 // WindowResults on a multi-emitter capture with taper, clipping, odd block
 // sizes and a lost stretch, for K = 1..8.
 #include <gtest/gtest.h>
@@ -6,13 +6,10 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <type_traits>
 #include <vector>
 
-#include "vlp/demod/goertzel_bank.h"
-#include "vlp/demod/iq_demodulator_bank.h"
-#include "vlp/kernels/avx2_channel_stats.h"
-#include "vlp/kernels/avx2_mix_kernel.h"
-#include "vlp/kernels/avx2_resonator_kernel.h"
+#include "vlp/demod/kernel_set.h"
 #include "vlp/kernels/kernel_selection.h"
 #include "vlp/nco/nco.h"
 
@@ -110,42 +107,67 @@ void ExpectSameResults(const std::vector<demod::WindowResult>& got, const std::v
   EXPECT_GT(want[1].clipped_samples, 0u);
 }
 
-#define SKIP_WITHOUT_AVX2() \
-  if (!CpuHasAvx2()) GTEST_SKIP() << "CPU has no AVX2"
-
-TEST(Avx2Banks, IqBankSameWindowsAsPortable) {
-  SKIP_WITHOUT_AVX2();
-  for (size_t k = 1; k <= demod::kMaxEmitters; ++k) {
-    SCOPED_TRACE(::testing::Message() << "K = " << k);
-    const auto frames = Capture(k, 16000, static_cast<uint32_t>(k));
-    const demod::BankConfig config = Config(k, -32768, 32767);
-    ExpectSameResults(RunBank<demod::BasicIqDemodulatorBank<Avx2MixKernel, Avx2ChannelStats>>(config, frames),
-                      RunBank<demod::IqDemodulatorBank>(config, frames));
+// Each kernel set this machine runs (WithKernelSet, as replay picks them)
+// against the portable banks.
+template <class Test>
+void ForEachAvailableKernelSet(Test&& test) {
+  size_t ran = 0;
+  for (const KernelSelection selection : kAllKernelSelections) {
+    if (!KernelSetAvailable(selection)) continue;
+    SCOPED_TRACE(::testing::Message() << "kernel set " << KernelSetName(selection));
+    WithKernelSet(selection, test);
+    ++ran;
   }
+  EXPECT_GE(ran, 1u);
 }
 
-TEST(Avx2Banks, GoertzelBankSameWindowsAsPortable) {
-  SKIP_WITHOUT_AVX2();
-  for (size_t k = 1; k <= demod::kMaxEmitters; ++k) {
-    SCOPED_TRACE(::testing::Message() << "K = " << k);
-    const auto frames = Capture(k, 16000, static_cast<uint32_t>(k));
-    const demod::BankConfig config = Config(k, -32768, 32767);
-    ExpectSameResults(RunBank<demod::BasicGoertzelBank<Avx2ResonatorKernel, Avx2ChannelStats>>(config, frames),
-                      RunBank<demod::GoertzelBank>(config, frames));
-  }
+TEST(KernelSetBanks, IqBankSameWindowsAsPortable) {
+  ForEachAvailableKernelSet([](auto set) {
+    for (size_t k = 1; k <= demod::kMaxEmitters; ++k) {
+      SCOPED_TRACE(::testing::Message() << "K = " << k);
+      const auto frames = Capture(k, 16000, static_cast<uint32_t>(k));
+      const demod::BankConfig config = Config(k, -32768, 32767);
+      ExpectSameResults(RunBank<demod::IqBankFor<decltype(set)>>(config, frames),
+                        RunBank<demod::IqDemodulatorBank>(config, frames));
+    }
+  });
+}
+
+TEST(KernelSetBanks, GoertzelBankSameWindowsAsPortable) {
+  ForEachAvailableKernelSet([](auto set) {
+    for (size_t k = 1; k <= demod::kMaxEmitters; ++k) {
+      SCOPED_TRACE(::testing::Message() << "K = " << k);
+      const auto frames = Capture(k, 16000, static_cast<uint32_t>(k));
+      const demod::BankConfig config = Config(k, -32768, 32767);
+      ExpectSameResults(RunBank<demod::GoertzelBankFor<decltype(set)>>(config, frames),
+                        RunBank<demod::GoertzelBank>(config, frames));
+    }
+  });
 }
 
 // A 12-bit ADC's rails: the Goertzel input format changes to Q9.
-TEST(Avx2Banks, GoertzelBankTwelveBitRails) {
-  SKIP_WITHOUT_AVX2();
-  for (size_t k = 1; k <= demod::kMaxEmitters; ++k) {
-    SCOPED_TRACE(::testing::Message() << "K = " << k);
-    const auto frames = Capture(k, 1000, static_cast<uint32_t>(100 + k));
-    const demod::BankConfig config = Config(k, -2048, 2047);
-    const auto want = RunBank<demod::GoertzelBank>(config, frames);
-    ASSERT_EQ(want[0].reference_scale, 1u << 9);
-    ExpectSameResults(RunBank<demod::BasicGoertzelBank<Avx2ResonatorKernel, Avx2ChannelStats>>(config, frames), want);
-  }
+TEST(KernelSetBanks, GoertzelBankTwelveBitRails) {
+  ForEachAvailableKernelSet([](auto set) {
+    for (size_t k = 1; k <= demod::kMaxEmitters; ++k) {
+      SCOPED_TRACE(::testing::Message() << "K = " << k);
+      const auto frames = Capture(k, 1000, static_cast<uint32_t>(100 + k));
+      const demod::BankConfig config = Config(k, -2048, 2047);
+      const auto want = RunBank<demod::GoertzelBank>(config, frames);
+      ASSERT_EQ(want[0].reference_scale, 1u << 9);
+      ExpectSameResults(RunBank<demod::GoertzelBankFor<decltype(set)>>(config, frames), want);
+    }
+  });
+}
+
+// The set replay uses on an AVX2 machine is the AVX2 one (else this file
+// would compare the portable set with itself only).
+TEST(KernelSetBanks, Avx2SelectionIsTheAvx2Set) {
+  const bool avx2 = WithKernelSet(KernelSelection::kAvx2,
+                                  [](auto set) { return std::is_same_v<decltype(set), Avx2KernelSet>; });
+  EXPECT_TRUE(avx2);
+  const bool portable = WithKernelSet(KernelSelection::kPortable,
+                                      [](auto set) { return std::is_same_v<decltype(set), demod::PortableKernelSet>; });
+  EXPECT_TRUE(portable);
 }
 
 }  // namespace

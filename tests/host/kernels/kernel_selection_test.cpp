@@ -10,21 +10,21 @@ namespace vlp::kernels {
 namespace {
 
 TEST(KernelSelection, AutoPicksTheBestAvailable) {
-  const KernelSet best = CpuHasAvx2() ? KernelSet::kAvx2 : KernelSet::kPortable;
+  const KernelSelection best = CpuHasAvx2() ? KernelSelection::kAvx2 : KernelSelection::kPortable;
   EXPECT_EQ(SelectKernelSet(nullptr), best);
   EXPECT_EQ(SelectKernelSet(""), best);
   EXPECT_EQ(SelectKernelSet("auto"), best);
 }
 
 TEST(KernelSelection, PortableCanAlwaysBeForced) {
-  EXPECT_EQ(SelectKernelSet("portable"), KernelSet::kPortable);
-  EXPECT_STREQ(KernelSetName(KernelSet::kPortable), "portable");
-  EXPECT_STREQ(KernelSetName(KernelSet::kAvx2), "avx2");
+  EXPECT_EQ(SelectKernelSet("portable"), KernelSelection::kPortable);
+  EXPECT_STREQ(KernelSetName(KernelSelection::kPortable), "portable");
+  EXPECT_STREQ(KernelSetName(KernelSelection::kAvx2), "avx2");
 }
 
 TEST(KernelSelection, Avx2OnlyWhereTheCpuHasIt) {
   if (CpuHasAvx2()) {
-    EXPECT_EQ(SelectKernelSet("avx2"), KernelSet::kAvx2);
+    EXPECT_EQ(SelectKernelSet("avx2"), KernelSelection::kAvx2);
   } else {
     EXPECT_THROW(SelectKernelSet("avx2"), Error);
   }

@@ -11,9 +11,10 @@
 #include "vlp/locate/impacts_file.h"
 #include "vlp/locate/locate_file.h"
 #include "vlp/protocol/uart_link.h"
+#include "vlp/rows/impact_row_codec.h"
 #include "support/temp_path.h"
 
-namespace vlp::live::testing {
+namespace vlp::test_support {
 
 calib::Calibration Site(int emitters) {
   calib::Calibration c;
@@ -114,6 +115,16 @@ std::string CandumpLog(const protocol::StreamConfig& config, const std::vector<p
   return log;
 }
 
+std::string StripCaptureStamp(const std::string& live_csv) {
+  std::istringstream in(live_csv);
+  std::string out;
+  for (std::string line; std::getline(in, line);) {
+    for (int i = 0; i < 4; ++i) line = line.substr(0, line.rfind(','));
+    out += line + "\n";
+  }
+  return out;
+}
+
 std::string DecodeThenLocate(const std::string& stream_path, bool candump, const calib::Calibration& site,
                              const locate::LocateOptions& options) {
   std::ifstream in(stream_path, std::ios::binary);
@@ -122,10 +133,10 @@ std::string DecodeThenLocate(const std::string& stream_path, bool candump, const
   else decode::DecodeUartStream(in, stream_path, csv, warn);
   const std::string csv_path = test_support::WriteTempFile("decoded.csv", csv.str());
   std::vector<std::string> notes;
-  const auto fixes = locate::LocateWindows(site, locate::GroupByWindow(locate::ReadImpacts(csv_path)), options, &notes);
+  const auto fixes = locate::LocateWindows(site, locate::GroupByWindow(rows::ReadImpactRows(csv_path)), options, &notes);
   std::ostringstream out;
   locate::WriteFixesCsv(out, fixes);
   return out.str();
 }
 
-}  // namespace vlp::live::testing
+}  // namespace vlp::test_support

@@ -14,7 +14,7 @@
 #include "vlp/protocol/messages.h"
 #include "support/temp_path.h"
 
-namespace vlp::live::testing {
+namespace vlp::test_support {
 
 calib::Calibration Site(int emitters);
 protocol::StreamConfig Config(int emitters);
@@ -32,15 +32,16 @@ std::string CandumpLine(const protocol::CanFrame& frame);
 std::string CandumpLog(const protocol::StreamConfig& config, const std::vector<protocol::WindowReport>& windows,
                        bool fd);
 
-// Scratch files private to this test process.
-using test_support::TempPath;
-inline std::string WriteTemp(const std::string& name, const std::string& content) {
-  return test_support::WriteTempFile(name, content);
-}
+// Scratch files private to this test process (TempPath, WriteTempFile: support/temp_path.h).
+inline std::string WriteTemp(const std::string& name, const std::string& content) { return WriteTempFile(name, content); }
+
+// `vlp live`'s output without its capture-stamp columns (the last four):
+// what `vlp locate` prints for the same windows.
+std::string StripCaptureStamp(const std::string& live_csv);
 
 // `vlp decode` (or `vlp decode --candump`) of the file, then `vlp locate`'s
 // library calls on that CSV: the fixes CSV text.
 std::string DecodeThenLocate(const std::string& stream_path, bool candump, const calib::Calibration& site,
                              const locate::LocateOptions& options);
 
-}  // namespace vlp::live::testing
+}  // namespace vlp::test_support

@@ -68,8 +68,8 @@ TEST(SocketCanSource, VcanRoundTripThroughThePipeline) {
   address.can_family = AF_CAN;
   address.can_ifindex = static_cast<int>(if_nametoindex(name.c_str()));
   ASSERT_EQ(bind(tx, reinterpret_cast<sockaddr*>(&address), sizeof(address)), 0);
-  const calib::Calibration site = testing::Site(2);
-  const auto windows = testing::Windows(site, 3);
+  const calib::Calibration site = test_support::Site(2);
+  const auto windows = test_support::Windows(site, 3);
   std::string log;  // what was sent, as a candump log for the reference
   auto send = [&](const protocol::CanFrame& f) {
     canfd_frame raw{};
@@ -78,9 +78,9 @@ TEST(SocketCanSource, VcanRoundTripThroughThePipeline) {
     std::memcpy(raw.data, f.data, f.size);
     const size_t mtu = f.fd ? CANFD_MTU : CAN_MTU;
     ASSERT_EQ(write(tx, &raw, mtu), static_cast<ssize_t>(mtu));
-    log += testing::CandumpLine(f);
+    log += test_support::CandumpLine(f);
   };
-  protocol::EncodeCanConfig(testing::Config(2), true, protocol::kDefaultCanBase, send);  // FD
+  protocol::EncodeCanConfig(test_support::Config(2), true, protocol::kDefaultCanBase, send);  // FD
   for (size_t i = 0; i < windows.size(); ++i)
     protocol::EncodeCanWindow(windows[i], i % 2 == 1, protocol::kDefaultCanBase, send);  // classic and FD mixed
   close(tx);
@@ -93,14 +93,14 @@ TEST(SocketCanSource, VcanRoundTripThroughThePipeline) {
   RunLimits limits;
   limits.duration_s = 5.0;  // a safety net, not a timing assertion
   RunLive(*source, pipeline, limits);
-  const std::string path = testing::WriteTemp("vcan.log", log);
-  EXPECT_EQ(out.str(), testing::DecodeThenLocate(path, true, site, options.locate)) << warn.str();
+  const std::string path = test_support::WriteTemp("vcan.log", log);
+  EXPECT_EQ(test_support::StripCaptureStamp(out.str()), test_support::DecodeThenLocate(path, true, site, options.locate)) << warn.str();
 }
 
 TEST(SerialSource, ErrorsNameTheDevice) {
   EXPECT_EQ(ErrorOf([] { SerialSource s("/dev/vlp-no-such-tty", 921600); }),
             "/dev/vlp-no-such-tty: no such serial device");
-  const std::string file = testing::WriteTemp("not-a-tty", "x");
+  const std::string file = test_support::WriteTemp("not-a-tty", "x");
   EXPECT_EQ(ErrorOf([&] { SerialSource s(file, 921600); }), file + ": not a serial port");
   const std::string e = ErrorOf([] { SerialSource s("/dev/null", 12345); });
   EXPECT_EQ(e.rfind("/dev/null: unsupported baud rate 12345 (one of 9600 ", 0), 0u) << e;
@@ -111,12 +111,12 @@ TEST(SerialSource, PseudoTerminalStreamThroughThePipeline) {
   char slave_name[256];
   if (openpty(&master, &slave, slave_name, nullptr, nullptr) != 0) GTEST_SKIP() << "no pseudo-terminals here";
   close(slave);  // SerialSource opens it by name, like /dev/ttyACM0
-  const calib::Calibration site = testing::Site(2);
-  const auto windows = testing::Windows(site, 4);
+  const calib::Calibration site = test_support::Site(2);
+  const auto windows = test_support::Windows(site, 4);
   SerialSource source(slave_name, 921600);  // raw mode before any byte arrives
   // Joined mid-stream: the first packet is cut; CR/LF and 0x11/0x13 bytes
   // must pass untouched (raw mode).
-  std::string bytes = testing::UartPacket(testing::Config(2)).substr(3) + testing::UartStream(testing::Config(2), windows);
+  std::string bytes = test_support::UartPacket(test_support::Config(2)).substr(3) + test_support::UartStream(test_support::Config(2), windows);
   ASSERT_EQ(write(master, bytes.data(), bytes.size()), static_cast<ssize_t>(bytes.size()));
   LiveOptions options;
   options.locate.height_mm = site.plane_z_mm;
@@ -129,8 +129,8 @@ TEST(SerialSource, PseudoTerminalStreamThroughThePipeline) {
   limits.duration_s = 10.0;  // a safety net, not a timing assertion
   RunLive(source, pipeline, limits);
   close(master);
-  const std::string path = testing::WriteTemp("pty.bin", testing::UartStream(testing::Config(2), windows));
-  EXPECT_EQ(out.str(), testing::DecodeThenLocate(path, false, site, options.locate)) << warn.str();
+  const std::string path = test_support::WriteTemp("pty.bin", test_support::UartStream(test_support::Config(2), windows));
+  EXPECT_EQ(test_support::StripCaptureStamp(out.str()), test_support::DecodeThenLocate(path, false, site, options.locate)) << warn.str();
   EXPECT_EQ(pipeline.stats().frames.rejected, 0u) << warn.str();
 }
 

@@ -1,4 +1,5 @@
 #include "vlp/locate/locate.h"
+#include "vlp/geometry/angle_units.h"
 
 #include <gtest/gtest.h>
 
@@ -7,12 +8,12 @@
 namespace vlp::locate {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+using vlp::geometry::kRadiansPerDegree;
 
 ReceiverModel RealisticModel() {
   ReceiverModel m;
   m.intrinsics = {8.05, 0.12, -0.08, 1.5e-3, 2e-6};
-  m.misalignment = {0.6 * kDeg, -0.4 * kDeg, 1.1 * kDeg};
+  m.misalignment = {0.6 * kRadiansPerDegree, -0.4 * kRadiansPerDegree, 1.1 * kRadiansPerDegree};
   m.impact_sigma_mm = 0.002;
   return m;
 }
@@ -59,7 +60,7 @@ TEST(Locate, OneEmitterNadirCovarianceIsSigmaTimesHeightOverF) {
 
 TEST(Locate, OneEmitterRecoversPositionWithRealisticModel) {
   const ReceiverModel m = RealisticModel();
-  const geometry::Pose<double> truth{640.0, -420.0, 95.0, -88.5 * kDeg, 0, 0};
+  const geometry::Pose<double> truth{640.0, -420.0, 95.0, -88.5 * kRadiansPerDegree, 0, 0};
   const Fix fix = LocateOneEmitter(m, Observe(m, truth, 0, 0, 2950), truth.z_mm, truth.yaw_rad);
   ASSERT_TRUE(fix.ok) << fix.error;
   EXPECT_NEAR(fix.pose.x_mm, truth.x_mm, 1e-6);
@@ -68,7 +69,7 @@ TEST(Locate, OneEmitterRecoversPositionWithRealisticModel) {
 
 TEST(Locate, TwoEmittersKnownHeightRecoversXYYaw) {
   const ReceiverModel m = RealisticModel();
-  const geometry::Pose<double> truth{-350.0, 280.0, 95.0, -91.3 * kDeg, 0, 0};
+  const geometry::Pose<double> truth{-350.0, 280.0, 95.0, -91.3 * kRadiansPerDegree, 0, 0};
   LocateOptions options;
   options.height_mm = truth.z_mm;
   const Fix fix =
@@ -83,7 +84,7 @@ TEST(Locate, TwoEmittersKnownHeightRecoversXYYaw) {
 
 TEST(Locate, TwoEmittersComputedHeightRecoversXYZYaw) {
   const ReceiverModel m = RealisticModel();
-  const geometry::Pose<double> truth{420.0, 130.0, 80.0, 12.0 * kDeg, 0, 0};
+  const geometry::Pose<double> truth{420.0, 130.0, 80.0, 12.0 * kRadiansPerDegree, 0, 0};
   LocateOptions options;
   options.height_mode = HeightMode::kComputed;
   const Fix fix =
@@ -97,7 +98,7 @@ TEST(Locate, TwoEmittersComputedHeightRecoversXYZYaw) {
 
 TEST(Locate, ThreeOrMoreEmittersRecoverFullPose) {
   const ReceiverModel m = RealisticModel();
-  const geometry::Pose<double> truth{150.0, -220.0, 120.0, 33.0 * kDeg, 2.0 * kDeg, -1.5 * kDeg};
+  const geometry::Pose<double> truth{150.0, -220.0, 120.0, 33.0 * kRadiansPerDegree, 2.0 * kRadiansPerDegree, -1.5 * kRadiansPerDegree};
   const std::vector<EmitterObservation> obs = {
       Observe(m, truth, 0, 0, 2950), Observe(m, truth, 600, 600, 2950), Observe(m, truth, -600, 500, 2930),
       Observe(m, truth, 500, -600, 2960)};
@@ -146,7 +147,7 @@ TEST(Locate, ThreeEmittersFullPoseIsObservableInAnyUnits) {
 // Three emitters on one line leave the rotation about that line free.
 TEST(Locate, CollinearEmittersFullPoseIsDegenerate) {
   const ReceiverModel m = RealisticModel();
-  const geometry::Pose<double> truth{100.0, 200.0, 300.0, 17.0 * kDeg, 0.0, 0.0};
+  const geometry::Pose<double> truth{100.0, 200.0, 300.0, 17.0 * kRadiansPerDegree, 0.0, 0.0};
   const std::vector<EmitterObservation> obs = {Observe(m, truth, 0, 0, 2950), Observe(m, truth, 500, 0, 2950),
                                                Observe(m, truth, 1000, 0, 2950)};
   const Fix fix = Locate(m, obs, LocateOptions{});
@@ -156,7 +157,7 @@ TEST(Locate, CollinearEmittersFullPoseIsDegenerate) {
 
 TEST(Locate, LevelModeWithFourEmittersRecoversXYZYaw) {
   const ReceiverModel m = RealisticModel();
-  const geometry::Pose<double> truth{150.0, -220.0, 120.0, 33.0 * kDeg, 0, 0};
+  const geometry::Pose<double> truth{150.0, -220.0, 120.0, 33.0 * kRadiansPerDegree, 0, 0};
   const std::vector<EmitterObservation> obs = {
       Observe(m, truth, 0, 0, 2950), Observe(m, truth, 600, 600, 2950), Observe(m, truth, -600, 500, 2930),
       Observe(m, truth, 500, -600, 2960)};

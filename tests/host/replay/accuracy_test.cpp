@@ -31,6 +31,7 @@
 #include "vlp/dsp/fft_bank.h"
 #include "vlp/nco/nco.h"
 #include "vlp/receiver/receiver.h"
+#include "vlp/reference/impact_reference.h"
 
 namespace vlp {
 namespace {
@@ -57,9 +58,9 @@ Eigen::Vector4d Shares(double x_mm, double y_mm) {
 }
 
 void ImpactFromCurrents(const double i[4], double* x, double* y) {
-  const double s = i[0] + i[1] + i[2] + i[3];
-  *x = kHalfLengthMm * ((i[1] + i[2]) - (i[0] + i[3])) / s;
-  *y = kHalfLengthMm * ((i[1] + i[3]) - (i[0] + i[2])) / s;
+  const reference::ImpactMm p = reference::ImpactFromCurrents(i, 2 * kHalfLengthMm, 2 * kHalfLengthMm);
+  *x = p.x_mm;
+  *y = p.y_mm;
 }
 
 struct Errors {

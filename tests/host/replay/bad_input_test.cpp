@@ -105,7 +105,7 @@ TEST_F(ReplayBadInput, EmittersTooClose) {
 TEST_F(ReplayBadInput, MissingFiles) {
   EXPECT_EQ(ErrorOf(dir_ + "none.wav", Config("window_samples = 1000\n", Emitter(1, 50000))),
             dir_ + "none.wav: no such file");
-  EXPECT_EQ(ErrorOf(wav_, dir_ + "none.toml"), dir_ + "none.toml: cannot open file");
+  EXPECT_EQ(ErrorOf(wav_, dir_ + "none.toml"), dir_ + "none.toml: cannot open: No such file or directory");
 }
 
 }  // namespace

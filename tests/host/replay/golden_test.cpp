@@ -66,7 +66,8 @@ class Golden : public ::testing::TestWithParam<std::pair<const char*, Tolerance>
 // sample, here with 3x larger ambient DC and flicker leaking through it) and
 // rounds amplitudes to Q8 (0.002 LSB); goertzel uses double-precision
 // coefficients, its error is the Q8 input and Q30 rounding; fft is the same
-// double math as the reference, to print precision (1e-6 mm).
+// double math as the reference, to the rows' precision (1 nm; amplitudes
+// rounded to Q8, 1/512 LSB at most: 3e-6 of the smallest, 500 LSB).
 TEST_P(Golden, MatchesTheDoubleReference) {
   const auto [method, tol] = GetParam();
   std::ifstream in(kDir + "/golden_3emitters.expected.csv");
@@ -97,7 +98,7 @@ TEST_P(Golden, MatchesTheDoubleReference) {
 INSTANTIATE_TEST_SUITE_P(Methods, Golden,
                          ::testing::Values(std::make_pair("iq", Tolerance{50e-6, 3e-5}),
                                            std::make_pair("goertzel", Tolerance{5e-6, 1e-5}),
-                                           std::make_pair("fft", Tolerance{1.5e-6, 1e-8})));
+                                           std::make_pair("fft", Tolerance{1.5e-6, 4e-6})));
 
 // bpf has its own (filtered RMS) estimate: after its start-up it agrees
 // with the reference to within the filters' noise bandwidth.

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "vlp/common/error.h"
+#include "vlp/geometry/angle_units.h"
 #include "vlp/sim/adc.h"
 #include "vlp/sim/channel.h"
 #include "vlp/sim/emitter.h"
@@ -15,22 +16,22 @@
 namespace vlp::sim {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+using vlp::geometry::kRadiansPerDegree;
 
 TEST(LambertianTest, OrderFromHalfPowerAngle) {
-  EXPECT_NEAR(LambertianOrder(60.0 * kDeg), 1.0, 1e-12);
+  EXPECT_NEAR(LambertianOrder(60.0 * kRadiansPerDegree), 1.0, 1e-12);
   // cos^m(half angle) = 1/2 by definition
-  for (double a : {10.0, 38.0, 45.0}) EXPECT_NEAR(std::pow(std::cos(a * kDeg), LambertianOrder(a * kDeg)), 0.5, 1e-12);
+  for (double a : {10.0, 38.0, 45.0}) EXPECT_NEAR(std::pow(std::cos(a * kRadiansPerDegree), LambertianOrder(a * kRadiansPerDegree)), 0.5, 1e-12);
 }
 
 TEST(LambertianTest, LosGainAtKnownAngles) {
   const double area = 28.0, d = 3000.0;
   EXPECT_NEAR(LosGain(1.0, area, d, 0.0, 0.0, M_PI / 2), 2.0 * area / (2 * M_PI * d * d), 1e-18);
   // m = 1, phi = psi = 60 deg: (2/(2 pi d^2)) A (1/2)(1/2)
-  EXPECT_NEAR(LosGain(1.0, area, d, 60 * kDeg, 60 * kDeg, M_PI / 2), 0.25 * area / (M_PI * d * d), 1e-18);
-  const double m = LambertianOrder(10.0 * kDeg);  // at the half-power angle the gain halves
-  EXPECT_NEAR(LosGain(m, area, d, 10 * kDeg, 0.0, M_PI / 2) / LosGain(m, area, d, 0.0, 0.0, M_PI / 2), 0.5, 1e-12);
-  EXPECT_EQ(LosGain(1.0, area, d, 0.0, 50 * kDeg, 40 * kDeg), 0.0);  // outside the FoV
+  EXPECT_NEAR(LosGain(1.0, area, d, 60 * kRadiansPerDegree, 60 * kRadiansPerDegree, M_PI / 2), 0.25 * area / (M_PI * d * d), 1e-18);
+  const double m = LambertianOrder(10.0 * kRadiansPerDegree);  // at the half-power angle the gain halves
+  EXPECT_NEAR(LosGain(m, area, d, 10 * kRadiansPerDegree, 0.0, M_PI / 2) / LosGain(m, area, d, 0.0, 0.0, M_PI / 2), 0.5, 1e-12);
+  EXPECT_EQ(LosGain(1.0, area, d, 0.0, 50 * kRadiansPerDegree, 40 * kRadiansPerDegree), 0.0);  // outside the FoV
 }
 
 TEST(PinCushionTest, SplitSumsToOneAndEquationsOneTwoInvertIt) {
@@ -59,8 +60,8 @@ TEST(ChannelTest, LineOfSightUsesThePinholeAndEquationOne) {
   EXPECT_NEAR(g.x_mm, -8.0 * 1000.0 / 3000.0, 1e-9);  // image inverted by the lens
   EXPECT_NEAR(g.y_mm, 0.0, 1e-12);
   const double angle = std::atan(1.0 / 3.0);
-  EXPECT_NEAR(g.incidence_deg, angle / kDeg, 1e-9);
-  EXPECT_NEAR(g.irradiance_deg, angle / kDeg, 1e-9);
+  EXPECT_NEAR(g.incidence_deg, angle / kRadiansPerDegree, 1e-9);
+  EXPECT_NEAR(g.irradiance_deg, angle / kRadiansPerDegree, 1e-9);
   const double d2 = 1000.0 * 1000.0 + 3000.0 * 3000.0;
   EXPECT_NEAR(g.gain, 2.0 / (2 * M_PI * d2) * 28.0 * std::cos(angle) * std::cos(angle), 1e-15);
   e.position_mm = {3000.0, 0.0, 3000.0};  // images at -8 mm: off the 9 mm PSD

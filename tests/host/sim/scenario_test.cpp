@@ -49,7 +49,7 @@ TEST(ScenarioTest, UnknownKeyIsAnErrorNamingFileAndKey) {
     FAIL() << "no error";
   } catch (const vlp::Error& e) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("lens.focal_mm"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(": [lens] focal_mm: unknown key"), std::string::npos) << e.what();
   }
   EXPECT_THROW(LoadScenario(WriteTemp("missing.toml", "window_samples = 10\n")), vlp::Error);
   EXPECT_THROW(LoadScenario(WriteTemp("syntax.toml", "sample_rate_hz = = 3\n")), vlp::Error);

@@ -1,10 +1,16 @@
 // calib.toml: the result of `vlp calibrate`, read by `vlp locate`.
 #pragma once
 
+#include <cmath>
+#include <ostream>
 #include <string>
 #include <vector>
 
 #include "vlp/geometry/receiver_parameters.h"
+
+namespace vlp {
+class TomlDocument;
+}
 
 namespace vlp::calib {
 
@@ -20,6 +26,10 @@ struct Calibration {
   std::vector<EmitterPosition> emitters;
   double plane_z_mm = 0.0;         // lens height of the receiver's motion plane
   double impact_sigma_mm = 0.002;  // impact-point noise used for fix covariances
+  // Active area of the PSD the calibration was made with (site.toml [psd]);
+  // NaN: not recorded (a calib.toml written before the keys existed).
+  double psd_length_x_mm = NAN, psd_length_y_mm = NAN;
+  bool HasPsdLength() const { return std::isfinite(psd_length_x_mm) && std::isfinite(psd_length_y_mm); }
   // 1-sigma of the receiver parameters, in file units (mm, 1/mm^2, deg), 0 = fixed.
   double sigma_f_mm = 0, sigma_cx_mm = 0, sigma_cy_mm = 0, sigma_k1 = 0, sigma_k2 = 0;
   double sigma_alpha_deg = 0, sigma_beta_deg = 0, sigma_gamma_deg = 0;
@@ -30,6 +40,9 @@ struct Calibration {
 };
 
 Calibration ReadCalibration(const std::string& path);
+Calibration ReadCalibration(const TomlDocument& doc);
+// Replaces `path` atomically (vlp/common/output_file.h).
 void WriteCalibration(const std::string& path, const Calibration& calibration);
+void WriteCalibration(std::ostream& out, const Calibration& calibration);
 
 }  // namespace vlp::calib

@@ -5,6 +5,7 @@
 // A sigma of 0 holds that pose component fixed at the given value.
 #pragma once
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,8 @@ struct CalibrationPosition {
 };
 
 std::vector<CalibrationPosition> ReadObservations(const std::string& path);
+// Replaces `path` atomically (vlp/common/output_file.h).
 void WriteObservations(const std::string& path, const std::vector<CalibrationPosition>& positions);
+void WriteObservations(std::ostream& out, const std::vector<CalibrationPosition>& positions);
 
 }  // namespace vlp::calib

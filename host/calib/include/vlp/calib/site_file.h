@@ -1,10 +1,14 @@
 // site.toml: what is known about the site before calibrating — emitters'
 // measured positions with their tolerance, the PSD, the lens' nominal focal
-// length and the bounds of the weak calibration. See docs/geometry.md.
+// length and the bounds of the weak calibration. See docs/site-toml.md.
 #pragma once
 
 #include <string>
 #include <vector>
+
+namespace vlp {
+class TomlDocument;
+}
 
 namespace vlp::calib {
 
@@ -25,8 +29,8 @@ struct Site {
   double misalignment_bound_deg = 2.0;
   double impact_sigma_mm = 0.002;
   bool common_emitter_height = false;
-  bool emitter_prior = true;
-  bool fix_emitters = false;  // hold emitters at their measured positions (formal calibration)  // Gaussian prior sigma = tolerance / sqrt(3) besides the bound
+  bool emitter_prior = true;  // Gaussian prior sigma = tolerance / sqrt(3) besides the bound
+  bool fix_emitters = false;  // hold emitters at their measured positions (formal calibration)
   int starts = 8;
   unsigned seed = 1;
   std::string robust_loss = "none";  // none | huber | cauchy
@@ -36,5 +40,6 @@ struct Site {
 };
 
 Site ReadSite(const std::string& path);
+Site ReadSite(const TomlDocument& doc);
 
 }  // namespace vlp::calib

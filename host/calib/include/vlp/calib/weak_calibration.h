@@ -8,6 +8,7 @@
 // ill-conditioning.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -29,8 +30,10 @@ struct WeakCalibrationResult {
   std::vector<EstimatedPose> poses;
 };
 
-// `obs_path` only names the observations in error messages.
+// `obs_path` only names the observations in error messages; `start_done`
+// (if set) is called with the number of multi-starts finished (for progress).
 WeakCalibrationResult CalibrateWeak(const Site& site, const std::vector<CalibrationPosition>& positions,
-                                    const std::string& obs_path = "observations");
+                                    const std::string& obs_path = "observations",
+                                    const std::function<void(int done)>& start_done = {});
 
 }  // namespace vlp::calib

@@ -4,8 +4,11 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <fstream>
+#include <memory>
+#include <ostream>
 #include <string>
+
+#include "vlp/common/output_file.h"
 
 namespace vlp::capture {
 
@@ -14,7 +17,11 @@ class WavWriter {
   // sample_rate_hz must be a positive integer (the WAV header stores one);
   // channels in 1..65535. Throws vlp::Error(path, ...) if the file cannot be
   // created.
+  // The file is replaced atomically by Close() (vlp/common/output_file.h).
   WavWriter(const std::string& path, double sample_rate_hz, int channels = 4);
+  // Writes to `out` (which must be seekable; an OutputFile's stream is),
+  // named `name` in errors; the caller commits or closes it after Close().
+  WavWriter(std::ostream& out, const std::string& name, double sample_rate_hz, int channels = 4);
   ~WavWriter();  // Close(), errors swallowed
   WavWriter(const WavWriter&) = delete;
   WavWriter& operator=(const WavWriter&) = delete;
@@ -28,7 +35,8 @@ class WavWriter {
 
  private:
   std::string path_;
-  std::ofstream out_;
+  std::unique_ptr<OutputFile> file_;  // owned when opened by path
+  std::ostream* out_ = nullptr;
   int channels_;
   uint32_t sample_rate_ = 0;
   uint64_t frames_ = 0;

@@ -35,6 +35,8 @@ class CdmaReceiver {
   std::vector<CdmaEstimate> DespreadWithPic(const std::vector<std::vector<double>>& channels,
                                             int iterations);
 
+  const std::vector<double>& reference(size_t code) const { return references_[code]; }
+
  private:
   CdmaEstimate Estimate(size_t code, const std::vector<std::vector<double>>& channels);
 

@@ -23,6 +23,8 @@ class CsvTable {
   double Number(size_t row, size_t column) const;
   double NumberAllowNan(size_t row, size_t column) const;
   long Integer(size_t row, size_t column) const;
+  // The file's line number of a data row (for a caller's own messages).
+  size_t LineNumber(size_t row) const { return line_numbers_[row]; }
 
  private:
   std::string path_;

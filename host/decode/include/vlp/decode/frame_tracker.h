@@ -1,7 +1,14 @@
 // Checks the decoded frames of one link in arrival order: counts rejected
 // frames by reason and sequence gaps, keeps the latest stream config and
 // says which window reports can be used (those after a config). Shared by
-// `vlp decode` (ReplayCsvWriter) and `vlp live`.
+// `vlp decode` (DecodedRowWriter) and `vlp live`.
+//
+// Sequence accounting: every frame on the link takes one number of a u16
+// counter. A classic-CAN stream config carries none (DecodedFrame::numbered
+// false), so it stands for one number of the next gap. A frame with the
+// number of the one before is a duplicate: counted, warned, not used. A
+// step back of 2^15 or more is a restart (firmware reset, reordering):
+// warned, not counted as missing.
 #pragma once
 
 #include <array>
@@ -20,6 +27,8 @@ struct DecodeStats {
   size_t rejected = 0;          // frames dropped for a reason below
   size_t missing_frames = 0;    // gaps in the sequence numbers
   size_t before_config = 0;     // window reports before any stream config
+  size_t duplicates = 0;        // frames repeating the previous sequence number (skipped)
+  size_t restarts = 0;          // sequence numbers that stepped back (counter restarted)
   std::array<size_t, 16> by_status{};
 };
 
@@ -36,7 +45,8 @@ class FrameTracker {
   const std::string& source() const { return source_; }
 
  private:
-  void CheckSequence(uint16_t sequence);
+  // False for a duplicate (the frame is then not used).
+  bool CheckSequence(const protocol::DecodedFrame& frame, uint16_t sequence, const std::string& where);
 
   std::string tool_;
   std::string source_;
@@ -45,6 +55,7 @@ class FrameTracker {
   bool have_config_ = false;
   bool have_sequence_ = false;
   uint16_t last_sequence_ = 0;
+  bool unnumbered_since_last_ = false;  // a classic stream config came after last_sequence_
   protocol::StreamConfig config_{};
 };
 

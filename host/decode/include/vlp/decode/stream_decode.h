@@ -1,5 +1,5 @@
-// Decodes a firmware output stream (UART bytes or a candump log) into replay
-// CSV rows. Broken frames are skipped, counted by reason and reported on the
+// Decodes a firmware output stream (UART bytes or a candump log) into impact
+// rows (vlp/rows), written as `vlp replay` writes them. Broken frames are skipped, counted by reason and reported on the
 // warning stream; good frames around them are kept.
 #pragma once
 
@@ -11,18 +11,20 @@
 #include "vlp/decode/frame_tracker.h"
 #include "vlp/protocol/can_mapping.h"
 #include "vlp/protocol/frame.h"
+#include "vlp/rows/impact_row_codec.h"
 
 namespace vlp::decode {
 
 struct DecodeOptions {
-  bool counters = false;   // append first_sample,clipped_samples,overruns_total,missing_samples,dropped_frames
+  bool counters = false;   // add the link's columns (rows::kLinkColumns: dropped_frames)
+  rows::Format format = rows::Format::kCsv;
   uint32_t can_base = protocol::kDefaultCanBase;
 };
 
-// Receives decoded frames (from either transport) and writes CSV rows.
-class ReplayCsvWriter {
+// Receives decoded frames (from either transport) and writes their rows.
+class DecodedRowWriter {
  public:
-  ReplayCsvWriter(std::string source, std::ostream& out, std::ostream& warn, DecodeOptions options);
+  DecodedRowWriter(std::string source, std::ostream& out, std::ostream& warn, DecodeOptions options);
 
   void Header();
   // where: position for warnings ("byte 123", "line 45").
@@ -31,8 +33,7 @@ class ReplayCsvWriter {
 
  private:
   FrameTracker tracker_;
-  std::ostream& out_;
-  DecodeOptions options_;
+  rows::ImpactRowWriter writer_;
 };
 
 DecodeStats DecodeUartStream(std::istream& in, const std::string& source, std::ostream& out,

@@ -57,7 +57,8 @@ HostWindow StartHostWindow(const HostBankConfig& config, uint64_t window_index);
 
 // Per-emitter result in the units `vlp replay` prints.
 struct HostMeasurement {
-  bool valid = false;  // currents sum to > 0
+  bool valid = false;    // currents sum to > 0
+  bool off_psd = false;  // |x| > Lx/2 or |y| > Ly/2, as impact::ImpactPoint::off_psd
   double x_mm = 0;
   double y_mm = 0;
   double snr_db = 0;

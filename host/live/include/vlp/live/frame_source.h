@@ -25,6 +25,7 @@ struct SourceData {
   const uint8_t* bytes = nullptr;  // valid until the next Next()
   size_t size = 0;
   std::string where;               // position for warnings: "line 12", "frame 40"
+  int64_t arrival_ns = 0;          // when it reached the host, CLOCK_REALTIME ns (0: unknown)
 };
 
 class FrameSource {
@@ -36,6 +37,9 @@ class FrameSource {
   virtual bool joins_mid_stream() const { return false; }
   // Waits at most `timeout` for input. Failures throw vlp::Error(name(), ...).
   virtual SourceEvent Next(std::chrono::milliseconds timeout, SourceData& data) = 0;
+  // Frames the host lost before reading them (a full socket receive queue),
+  // since the source was opened; 0 where the link cannot tell.
+  virtual uint64_t lost_frames() { return 0; }
 };
 
 }  // namespace vlp::live

@@ -9,10 +9,13 @@
 #include <cstddef>
 #include <cstdint>
 #include <ostream>
+#include <cstdint>
 #include <set>
 #include <string>
 
 #include "vlp/calib/calibration_file.h"
+#include "vlp/live/capture_stamp.h"
+#include "vlp/live/epoch_listener.h"
 #include "vlp/decode/frame_tracker.h"
 #include "vlp/locate/locate.h"
 #include "vlp/protocol/can_mapping.h"
@@ -29,6 +32,9 @@ struct LiveOptions {
   bool joined_mid_stream = false;
   // Write at most this many windows (0: no limit); later ones are ignored.
   size_t max_windows = 0;
+  // The epoch line (vlp live --sync-chip/--sync-line), drained before each
+  // stamp; null: stamps from arrival times.
+  EpochListener* epochs = nullptr;
 };
 
 struct LiveStats {
@@ -36,12 +42,15 @@ struct LiveStats {
   size_t malformed_input = 0;      // input that was not a frame (bad candump lines); also in frames.rejected
   size_t fixes = 0;                // windows located (status ok)
   size_t no_fix = 0;               // windows written without a fix
-  size_t bad_windows = 0;          // windows naming an emitter the stream config does not list
+  size_t bad_windows = 0;          // windows naming an emitter the stream config does not list, or one twice
+  size_t repeated_windows = 0;     // window numbers already located (since the last sequence restart), skipped
   size_t overrun_windows = 0;      // windows with samples lost to ring overruns
   size_t clipped_windows = 0;      // windows with samples at a rail
   size_t flagged_rows = 0;         // emitter rows with flags != 0 (not used for the fix)
   uint32_t dropped_frames = 0;     // frames the firmware could not send (its counter, latest)
   size_t skipped_bytes = 0;        // bytes of a cut first packet (joined_mid_stream)
+  uint64_t host_lost_frames = 0;   // frames the host dropped unread (socket receive queue full)
+  std::string first_no_fix;        // "window N: why" of the first window without a fix
 };
 
 class LivePipeline {
@@ -50,9 +59,12 @@ class LivePipeline {
                std::ostream& out, std::ostream& warn);
 
   void Header();
-  void TakeCanFrame(const protocol::CanFrame& frame, const std::string& where);
-  void TakeBytes(const uint8_t* data, size_t n);
+  // arrival_ns: when the input reached the host (CLOCK_REALTIME ns, 0: unknown), for the capture stamp.
+  void TakeCanFrame(const protocol::CanFrame& frame, const std::string& where, int64_t arrival_ns = 0);
+  void TakeBytes(const uint8_t* data, size_t n, int64_t arrival_ns = 0);
   void TakeMalformed(const std::string& where);
+  // The source's count of frames lost unread (FrameSource::lost_frames); warns when it grows.
+  void TakeLostFrames(uint64_t total, const std::string& where);
   // End of input: a window or UART packet still incomplete is a truncated frame.
   void Finish();
 
@@ -77,10 +89,14 @@ class LivePipeline {
   protocol::CanAssembler can_;
   protocol::UartDeframer uart_;
   size_t byte_offset_ = 0;
+  int64_t arrival_ns_ = 0;  // of the input being decoded
   bool first_packet_ = true;
   LiveStats stats_;
   bool have_counters_ = false;
   std::set<std::string> notes_;
+  // Windows written since the last sequence restart: a window's fix is given once.
+  std::set<uint32_t> windows_seen_;
+  size_t restarts_seen_ = 0;
 };
 
 }  // namespace vlp::live

@@ -1,5 +1,8 @@
 // Live CAN frames from a SocketCAN interface (PF_CAN / SOCK_RAW / CAN_RAW,
-// CAN_RAW_FD_FRAMES on, so classic and FD frames both arrive).
+// CAN_RAW_FD_FRAMES on, so classic and FD frames both arrive). Frames the
+// kernel drops because the socket's receive queue is full are counted
+// (SO_RXQ_OVFL on every frame read, SO_MEMINFO when idle), so a burst that
+// overflows the queue is reported even when nothing follows it.
 #pragma once
 
 #include <string>
@@ -19,11 +22,13 @@ class SocketCanSource : public FrameSource {
 
   const std::string& name() const override { return interface_; }
   SourceEvent Next(std::chrono::milliseconds timeout, SourceData& data) override;
+  uint64_t lost_frames() override;
 
  private:
   std::string interface_;
   int fd_ = -1;
   size_t frames_ = 0;
+  uint32_t drops_ = 0;  // the socket's drop counter (sk_drops), latest seen
 };
 
 }  // namespace vlp::live

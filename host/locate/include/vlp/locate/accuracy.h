@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "vlp/common/output_table.h"
+
 namespace vlp::locate {
 
 struct ErrorStats {
@@ -27,6 +29,9 @@ struct AccuracyReport {
 AccuracyReport EvaluateFixes(const std::string& fixes_csv, const std::string& truth_csv,
                              size_t skip_positions);
 
+// The table for people (the default output of `vlp accuracy`).
 std::string FormatAccuracy(const AccuracyReport& r);
+// The same numbers for --format csv|json: one row per error (xy, xyz, yaw), the counts as fields.
+OutputTable AccuracyTable(const AccuracyReport& r);
 
 }  // namespace vlp::locate

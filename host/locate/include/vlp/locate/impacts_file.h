@@ -1,30 +1,32 @@
-// Reading `vlp replay` output (IMPACTS.csv): one row per window per emitter,
-// columns looked up by name (window, t_s, emitter, x_mm, y_mm, flags; others
-// ignored). flags != 0 marks a row not to be trusted.
+// Impact rows (host/rows: `vlp replay`/`vlp decode` output, or `vlp live`'s
+// rows in memory) grouped by window, as locate takes them. flags != 0 marks
+// a row not to be trusted.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
+#include "vlp/rows/impact_row.h"
+
 namespace vlp::locate {
 
-struct ImpactRow {
-  long window;
-  double t_s;
-  std::string emitter;
-  double x_mm;
-  double y_mm;
-  long flags;
-};
-
 struct ImpactWindow {
-  long window;
-  double t_s;
-  std::vector<ImpactRow> rows;  // all rows of the window, valid or not
+  uint32_t window;
+  uint64_t t_ns;                      // window start
+  std::vector<rows::ImpactRow> rows;  // all rows of the window, valid or not
 };
 
-std::vector<ImpactRow> ReadImpacts(const std::string& path);
 // Groups rows by window number, in order of first appearance.
-std::vector<ImpactWindow> GroupByWindow(const std::vector<ImpactRow>& rows);
+std::vector<ImpactWindow> GroupByWindow(const std::vector<rows::ImpactRow>& rows);
+
+// Index of the first row whose (window, emitter) an earlier row already has,
+// and that earlier row's index in *first; rows.size() if there is none. A
+// repeated row would count its emitter twice in the fix.
+size_t FindRepeatedRow(const std::vector<rows::ImpactRow>& rows, size_t* first);
+
+// An impact CSV (rows::ReadImpactRows) grouped by window; a repeated
+// (window, emitter) row is an error naming the file and both lines.
+std::vector<ImpactWindow> ReadImpactWindows(const std::string& path);
 
 }  // namespace vlp::locate

@@ -31,6 +31,9 @@ struct LocateOptions {
   // Optical boundary (vlp boundaries): impact points whose ray came in
   // further than this from the optical axis are not trusted, not used.
   double max_incidence_rad = INFINITY;
+  // The PSD's active area (calib.toml / --psd-length-mm): an impact point
+  // with |x| > L_x/2 or |y| > L_y/2 is not on it and is not used.
+  double psd_length_x_mm = INFINITY, psd_length_y_mm = INFINITY;
 };
 
 struct Fix {

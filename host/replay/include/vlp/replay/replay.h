@@ -8,16 +8,19 @@
 #include <ostream>
 #include <string>
 
-#include "vlp/replay/row_writer.h"
+#include "vlp/rows/impact_row_codec.h"
 
 namespace vlp::replay {
+
+using Format = rows::Format;
 
 struct ReplayOptions {
   std::string capture_path;
   std::string config_path;
-  std::optional<double> sample_rate_hz;  // --sample-rate
+  std::optional<double> sample_rate_hz;  // --sample-rate-hz
   Format format = Format::kCsv;
-  bool progress = false;                 // "\r" progress line on the log stream
+  bool channel_amplitudes = false;       // --channel-amplitudes: add rows::kChannelAmplitudeColumns
+  bool progress = false;                 // a vlp::Progress line on stderr (terminal only, not with --quiet)
   size_t block_frames = 65536;
 };
 

@@ -11,10 +11,15 @@
 #include <string>
 #include <vector>
 
+#include "vlp/config/receiver_params.h"
 #include "vlp/geometry/receiver_parameters.h"
 #include "vlp/sim/channel.h"
 #include "vlp/sim/emitter.h"
 #include "vlp/sim/receiver.h"
+
+namespace vlp {
+class TomlDocument;
+}
 
 namespace vlp::sim {
 
@@ -48,6 +53,7 @@ struct Scenario {
   size_t window_samples = 10000;
   uint64_t seed = 1;
   std::string method = "iq";
+  bool method_given = false;  // absent: "cdma" for Kasami emitters, else "iq"
   Receiver receiver;
   NoiseSpec noise;
   std::vector<Emitter> emitters;
@@ -56,7 +62,15 @@ struct Scenario {
   std::optional<Path> path;
 };
 
+// Reads and checks the scenario, including ReceiverParamsOf().
 Scenario LoadScenario(const std::string& path);
+Scenario ReadScenario(const TomlDocument& doc);
+
+// The receiver settings the scenario implies (what simulate writes to
+// receiver.toml). vlp::Error naming the scenario file if they cannot be
+// written exactly (a sample rate not in whole Hz, a frequency not in whole
+// mHz) or config::Validate() refuses them (docs/receiver-toml.md).
+config::ReceiverParams ReceiverParamsOf(const Scenario& s);
 
 // The receiver pose of every window (held poses expanded, or the path sampled
 // at each window's centre time).

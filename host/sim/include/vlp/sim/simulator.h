@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -34,8 +35,8 @@ SimulationSummary Simulate(const Scenario& s,
                            const std::function<void(const int16_t* interleaved, size_t frames)>& sink,
                            std::vector<TruthRow>* truth);
 
-void WriteTruthCsv(const std::string& path, const std::vector<TruthRow>& rows);
+void WriteTruthCsv(std::ostream& f, const std::vector<TruthRow>& rows);
 // The receiver configuration `vlp replay` reads back.
-void WriteReceiverToml(const std::string& path, const Scenario& s);
+void WriteReceiverToml(std::ostream& f, const Scenario& s);
 
 }  // namespace vlp::sim

@@ -1,0 +1,8 @@
+# `vlp reproduce optical-boundaries`: the optical-boundaries paper (Sections 5.1, 5.2).
+add_library(vlp_optical_boundaries_reproduction STATIC proximity_error.cpp reproduction.cpp)
+target_include_directories(vlp_optical_boundaries_reproduction PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vlp_optical_boundaries_reproduction PUBLIC vlp_boundaries vlp_common)
+
+add_library(vlp_reproduce_optical_boundaries_command OBJECT command.cpp)
+vlp_add_command(vlp_reproduce_optical_boundaries_command)
+target_link_libraries(vlp_reproduce_optical_boundaries_command PUBLIC vlp_optical_boundaries_reproduction vlp_common)

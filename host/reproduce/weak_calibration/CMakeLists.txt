@@ -1,0 +1,9 @@
+# `vlp reproduce weak-calibration`: the weak-calibration paper in simulation.
+add_library(vlp_weak_calibration_reproduction STATIC scenario.cpp experiment.cpp ga_peer.cpp reproduction.cpp)
+target_include_directories(vlp_weak_calibration_reproduction PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vlp_weak_calibration_reproduction PUBLIC vlp_calib vlp_locate vlp_geometry vlp_common)
+
+add_library(vlp_reproduce_weak_calibration_command OBJECT command.cpp)
+vlp_add_command(vlp_reproduce_weak_calibration_command)
+target_link_libraries(vlp_reproduce_weak_calibration_command PUBLIC vlp_weak_calibration_reproduction vlp_common)
+vlp_add_data(scripts ${CMAKE_CURRENT_SOURCE_DIR}/plot_cdf.py)

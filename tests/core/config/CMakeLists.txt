@@ -1,0 +1,1 @@
+vlp_add_gtest(core_config_tests SOURCES receiver_params_test.cpp LIBS vlp_core)

@@ -1,0 +1,2 @@
+vlp_add_gtest(reproduce_multiple_access_tests SOURCES smoke_test.cpp LIBS vlp_reproduce_multiple_access_command)
+target_include_directories(reproduce_multiple_access_tests PRIVATE ${PROJECT_SOURCE_DIR}/host/reproduce/multiple_access)

@@ -1,0 +1,1 @@
+vlp_add_gtest(reproduce_weak_calibration_tests SOURCES weak_calibration_test.cpp LIBS vlp_weak_calibration_reproduction)

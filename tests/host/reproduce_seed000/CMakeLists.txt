@@ -1,2 +1,0 @@
-vlp_add_gtest(reproduce_seed000_tests SOURCES smoke_test.cpp LIBS vlp_reproduce_seed000)
-target_include_directories(reproduce_seed000_tests PRIVATE ${PROJECT_SOURCE_DIR}/host/reproduce/seed000)

@@ -1,1 +1,0 @@
-vlp_add_gtest(reproduce_seed002_tests SOURCES seed002_test.cpp LIBS vlp_seed002)

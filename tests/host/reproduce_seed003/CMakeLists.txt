@@ -1,1 +1,0 @@
-vlp_add_gtest(reproduce_seed003_tests SOURCES seed003_test.cpp LIBS vlp_seed003)

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Usage: check_deps_test.sh SOURCE_DIR
+set -euo pipefail
+src=$1
+check=$src/tools/check-deps
+work=$(mktemp -d /var/tmp/check-deps-test.XXXXXX)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+# The traces are made here without strace: run-tests runs this test under
+# strace, and a traced process cannot trace another.
+
+# 1. The firmware's link: -lstdc++_nano comes from libstdc++-arm-none-eabi-newlib.
+#    The linker's --trace lists every file it read.
+echo 'int main() { return 0; }' > "$work/m.cpp"
+arm-none-eabi-g++ -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16 \
+  --specs=nano.specs --specs=nosys.specs "$work/m.cpp" -lstdc++_nano -o "$work/m.elf" -Wl,--trace > "$work/link.trace"
+grep -q 'libstdc++_nano\.a' "$work/link.trace" || { cat "$work/link.trace"; fail "the linker's trace lacks the archive"; }
+"$check" "$work/link.trace" > "$work/ok.out" 2>&1 || { cat "$work/ok.out"; fail "the full list was refused"; }
+without=$("$src/tools/install-deps" --list | grep -vx libstdc++-arm-none-eabi-newlib | paste -sd,)
+if "$check" --packages "$without" "$work/link.trace" > "$work/missing.out" 2>&1; then
+  fail "check-deps passed without libstdc++-arm-none-eabi-newlib"
+fi
+grep -q 'libstdc++_nano\.a (opened) is from libstdc++-arm-none-eabi-newlib' "$work/missing.out" ||
+  { cat "$work/missing.out"; fail "the failure does not name the archive and its package"; }
+
+# 2. A program from no package (as a pyenv shim would be) is refused.
+mkdir -p "$work/bin"
+printf '#!/bin/sh\nexit 0\n' > "$work/bin/python3"
+chmod +x "$work/bin/python3"
+# strace's record of running it:
+printf '42 execve("%s", [...], 0x7ffd /* 9 vars */) = 0\n' "$work/bin/python3" > "$work/shim.trace"
+if "$check" "$work/shim.trace" > "$work/shim.out" 2>&1; then fail "a program from no package passed"; fi
+grep -q "$work/bin/python3 (ran) is from no Debian package" "$work/shim.out" || { cat "$work/shim.out"; fail "shim not named"; }
+
+# 3. The project's venv must hold exactly the pins.
+if [ -x "$src/.venv/bin/python" ]; then
+  grep -v '^cantools==' "$src/tools/python-requirements.txt" > "$work/requirements.txt"
+  if "$check" --venv "$src/.venv" --requirements "$work/requirements.txt" "$work/link.trace" > "$work/venv.out" 2>&1; then
+    fail "an unpinned venv package passed"
+  fi
+  grep -q "cantools==45.1.0 is installed but not pinned" "$work/venv.out" || { cat "$work/venv.out"; fail "venv extra not named"; }
+else
+  fail "$src/.venv is missing: run tools/install-deps"
+fi
+echo "check-deps test: passed"
