@@ -68,6 +68,10 @@ void LivePipeline::Finish() {
   }
 }
 
+void LivePipeline::FinishSinks() {
+  for (FixSink* sink : options_.sinks) sink->Finish();
+}
+
 LiveStats LivePipeline::stats() const {
   LiveStats s = stats_;
   s.frames = tracker_.stats();
@@ -153,8 +157,10 @@ void LivePipeline::WriteFix(const protocol::StreamConfig& config, const protocol
     options_.epochs->Drain();
     edges = &options_.epochs->edges();
   }
-  line.insert(line.size() - 1, FormatCaptureStamp(StampWindow(edges, arrival_ns_, window_ns)));
+  const CaptureStamp stamp = StampWindow(edges, arrival_ns_, window_ns);
+  line.insert(line.size() - 1, FormatCaptureStamp(stamp));
   out_ << line << std::flush;
+  for (FixSink* sink : options_.sinks) sink->TakeFix(LiveFix{fix, stamp, line});
 }
 
 void LivePipeline::WriteSummary(std::ostream& out) const {

@@ -75,15 +75,18 @@ StopReason Loop(FrameSource& source, LivePipeline& pipeline, const RunLimits& li
 }  // namespace
 
 StopReason RunLive(FrameSource& source, LivePipeline& pipeline, const RunLimits& limits, std::string* failure) {
+  StopReason reason;
   try {
-    return Loop(source, pipeline, limits);
+    reason = Loop(source, pipeline, limits);
   } catch (const Error& e) {
     if (failure == nullptr) throw;
     *failure = e.what();
     pipeline.TakeLostFrames(source.lost_frames(), "when the source failed");
     pipeline.Finish();
-    return StopReason::kSourceFailed;
+    reason = StopReason::kSourceFailed;
   }
+  pipeline.FinishSinks();
+  return reason;
 }
 
 }  // namespace vlp::live

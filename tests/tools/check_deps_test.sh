@@ -42,4 +42,20 @@ if [ -x "$src/.venv/bin/python" ]; then
 else
   fail "$src/.venv is missing: run tools/install-deps"
 fi
+# 4. depmod's indexes belong to no package: they are the kernel package's
+#    (its postinst writes them beside the modules); modprobe.d is read when
+#    present (e.g. systemd's, a package we do not install) and is optional.
+kdir=$(ls -d /lib/modules/*/ | head -1)
+[ -f "${kdir}modules.dep.bin" ] || fail "no depmod index under /lib/modules: is linux-image-amd64 installed?"
+kpkg=$(dpkg -S "${kdir}modules.order" | cut -d: -f1)
+for f in "${kdir}modules.dep.bin" "${kdir}modules.alias.bin" /lib/modprobe.d/systemd.conf /etc/modprobe.d/x.conf; do
+  printf '42 openat(AT_FDCWD, "%s", O_RDONLY|O_CLOEXEC) = 3\n' "$f"
+done > "$work/modprobe.trace"
+"$check" "$work/modprobe.trace" > "$work/modprobe.out" 2>&1 || { cat "$work/modprobe.out"; fail "the kernel's indexes were refused"; }
+without=$("$src/tools/install-deps" --list | grep -vx linux-image-amd64 | paste -sd,)
+if "$check" --packages "$without" "$work/modprobe.trace" > "$work/modprobe-missing.out" 2>&1; then
+  fail "check-deps passed a depmod index without the kernel package"
+fi
+grep -q "modules.dep.bin (opened) is from $kpkg, which" "$work/modprobe-missing.out" ||
+  { cat "$work/modprobe-missing.out"; fail "the index is not charged to $kpkg"; }
 echo "check-deps test: passed"

@@ -299,5 +299,62 @@ TEST(LiveRun, SourceFailureFinishesThePipelineForItsSummary) {
   EXPECT_THROW(RunLive(again, second, RunLimits{}), Error);  // without a failure string: rethrown
 }
 
+// Records what a further output (MAVLink, the map) is given.
+class RecordingSink : public FixSink {
+ public:
+  void TakeFix(const LiveFix& f) override {
+    windows.push_back(f.fix.window);
+    ok.push_back(f.fix.fix.ok);
+    lines += f.csv_line;
+    EXPECT_EQ(finished, 0) << "a fix after Finish()";
+  }
+  void Finish() override { ++finished; }
+  std::vector<uint32_t> windows;
+  std::vector<bool> ok;
+  std::string lines;
+  int finished = 0;
+};
+
+TEST(LivePipeline, EverySinkGetsEveryWrittenWindowInOrderThenOneFinish) {
+  const calib::Calibration site = Site(2);
+  auto windows = test_support::Windows(site, 5);
+  windows[3] = windows[2];  // window 2 again: skipped, not given twice
+  windows[3].sequence = 4;
+  const std::string path =
+      test_support::WriteTemp("sinks.bin", test_support::UartStream(test_support::Config(2), windows));
+  RecordingSink a, b;
+  LiveOptions options;
+  options.locate.height_mm = site.plane_z_mm;
+  options.sinks = {&a, &b};
+  UartFileSource source(path);
+  std::ostringstream out, warn;
+  LivePipeline pipeline(source.name(), site, options, out, warn);
+  pipeline.Header();
+  RunLive(source, pipeline, RunLimits{});
+  for (const RecordingSink* s : {&a, &b}) {
+    EXPECT_EQ(s->windows, (std::vector<uint32_t>{0, 1, 2, 4}));
+    EXPECT_EQ(s->finished, 1);
+    // The same lines as the CSV, header aside.
+    EXPECT_EQ(s->lines, out.str().substr(out.str().find('\n') + 1));
+  }
+}
+
+TEST(LivePipeline, SinksAreFinishedAtMaxWindowsToo) {
+  const calib::Calibration site = Site(2);
+  const std::string path = test_support::WriteTemp(
+      "sinks_max.bin", test_support::UartStream(test_support::Config(2), test_support::Windows(site, 4)));
+  RecordingSink sink;
+  LiveOptions options;
+  options.locate.height_mm = site.plane_z_mm;
+  options.max_windows = 2;
+  options.sinks = {&sink};
+  UartFileSource source(path);
+  std::ostringstream out, warn;
+  LivePipeline pipeline(source.name(), site, options, out, warn);
+  EXPECT_EQ(RunLive(source, pipeline, RunLimits{}), StopReason::kMaxWindows);
+  EXPECT_EQ(sink.windows.size(), 2u);
+  EXPECT_EQ(sink.finished, 1);
+}
+
 }  // namespace
 }  // namespace vlp::live

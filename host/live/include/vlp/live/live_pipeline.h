@@ -9,13 +9,14 @@
 #include <cstddef>
 #include <cstdint>
 #include <ostream>
-#include <cstdint>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "vlp/calib/calibration_file.h"
 #include "vlp/live/capture_stamp.h"
 #include "vlp/live/epoch_listener.h"
+#include "vlp/live/fix_sink.h"
 #include "vlp/decode/frame_tracker.h"
 #include "vlp/locate/locate.h"
 #include "vlp/protocol/can_mapping.h"
@@ -35,6 +36,8 @@ struct LiveOptions {
   // The epoch line (vlp live --sync-chip/--sync-line), drained before each
   // stamp; null: stamps from arrival times.
   EpochListener* epochs = nullptr;
+  // Further outputs (MAVLink, the live map), each given every window written.
+  std::vector<FixSink*> sinks;
 };
 
 struct LiveStats {
@@ -67,6 +70,8 @@ class LivePipeline {
   void TakeLostFrames(uint64_t total, const std::string& where);
   // End of input: a window or UART packet still incomplete is a truncated frame.
   void Finish();
+  // The run is over (any StopReason): every sink's Finish(), once.
+  void FinishSinks();
 
   size_t windows_written() const { return stats_.fixes + stats_.no_fix; }
   bool done() const { return options_.max_windows > 0 && windows_written() >= options_.max_windows; }

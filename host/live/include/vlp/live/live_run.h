@@ -1,8 +1,9 @@
 // Drives a LivePipeline from a FrameSource until the input ends, the
 // pipeline has its windows (LiveOptions::max_windows), the time is up,
 // `stop` is set (SIGINT), or the source fails (interface down or removed):
-// then the pipeline is finished, so its summary counts what arrived, and
-// the failure is returned for the caller to report after the summary.
+// then the pipeline is finished, so its summary counts what arrived, its
+// sinks are finished, and the failure is returned for the caller to report
+// after the summary.
 #pragma once
 
 #include <atomic>

@@ -46,6 +46,8 @@ struct Fix {
   // Covariance of (x, y, z, yaw, roll, pitch) in mm and rad, zero rows for
   // parameters that were held fixed; sigma from ReceiverModel::impact_sigma_mm.
   Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Zero();
+  // 0..100, how far the fix can be trusted (docs/fixes-csv.md); 0 without a fix.
+  int quality = 0;
 };
 
 Fix LocateOneEmitter(const ReceiverModel& model, EmitterObservation observation, double height_mm,
