@@ -17,6 +17,7 @@ set(VLP_HOST_MODULES
   locate      # positioning from impact points
   decode      # measurement frames (UART/CAN) -> impact rows
   live        # `vlp live` (frames from SocketCAN/serial -> fixes) and `vlp board` (GPIO)
+  map         # the live map of `vlp live --http` (cpp-httplib, Server-Sent Events)
   reproduce   # paper table reproductions
   cli         # the `vlp` command
 )

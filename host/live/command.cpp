@@ -1,10 +1,11 @@
 // `vlp live (--can IF | --serial DEV [--baud B] | --candump-file LOG | --uart-file BIN)
 //           --calib calib.toml [--height-mm H | --compute-height] [--yaw-deg Y] [--level]
 //           [--can-base 0x100] [--max-windows N] [--duration-s S] [--out FILE]
-//           [--sync-chip C --sync-line N]`
+//           [--sync-chip C --sync-line N] [--http [ADDR:]PORT [--http-bind ADDR] [--http-linger-s S]]`
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <exception>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -27,6 +28,9 @@
 #include "vlp/live/stop_signal.h"
 #include "vlp/live/uart_file_source.h"
 #include "vlp/locate/locate_flags.h"
+#ifdef VLP_HAVE_MAP
+#include "vlp/map/map_server.h"
+#endif
 
 namespace {
 
@@ -40,7 +44,49 @@ struct LiveArgs {
   double duration_s = 0.0;
   std::string sync_chip = "gpiochip0";
   int sync_line = -1;
+  std::string http, http_bind;
+  double http_linger_s = 0.0;
 };
+
+// The live map (docs/live-map.md), if --http asks for it.
+std::unique_ptr<vlp::live::FixSink> OpenMap(const LiveArgs& a, const vlp::calib::Calibration& calibration) {
+  if (a.http.empty()) {
+    if (!a.http_bind.empty()) throw vlp::Error("--http-bind", "needs --http [ADDR:]PORT");
+    if (a.http_linger_s > 0) throw vlp::Error("--http-linger-s", "needs --http [ADDR:]PORT");
+    return nullptr;
+  }
+#ifdef VLP_HAVE_MAP
+  vlp::map::MapOptions options;
+  vlp::map::ParseHttpEndpoint(a.http, &options.address, &options.port);
+  if (!a.http_bind.empty()) {
+    if (a.http.find(':') != std::string::npos && options.address != a.http_bind)
+      throw vlp::Error("--http-bind", a.http_bind + " and --http " + a.http + " name two addresses");
+    options.address = a.http_bind;
+  }
+  auto map = std::make_unique<vlp::map::MapServer>(calibration, options);
+  std::cerr << "vlp live: map: " << map->url() << '\n';
+  return map;
+#else
+  (void)calibration;
+  throw vlp::Error("--http", "this vlp is built without cpp-httplib (apt install libcpp-httplib-dev)");
+#endif
+}
+
+// After the run: the map serves --http-linger-s more, then lets its clients read the end.
+void CloseMap(vlp::live::FixSink* sink, const LiveArgs& a, const std::atomic<bool>& stop) {
+#ifdef VLP_HAVE_MAP
+  auto* map = static_cast<vlp::map::MapServer*>(sink);
+  if (map == nullptr) return;
+  map->Linger(a.http_linger_s, &stop);
+  map->Stop();
+  std::cerr << "vlp live: map: " << map->events() << " fix events";
+  if (map->skipped_events() > 0) std::cerr << ", " << map->skipped_events() << " skipped for clients that fell behind";
+  if (map->refused_streams() > 0) std::cerr << ", " << map->refused_streams() << " event streams refused (too many)";
+  std::cerr << '\n';
+#else
+  (void)sink, (void)a, (void)stop;
+#endif
+}
 
 // The epoch line, if --sync-line names one.
 std::unique_ptr<vlp::live::EpochListener> OpenEpochs(const LiveArgs& a) {
@@ -69,6 +115,7 @@ void RunLiveCommand(const LiveArgs& a) {
   const vlp::calib::Calibration calibration = vlp::calib::ReadCalibration(a.calib);
   const std::unique_ptr<vlp::live::FrameSource> source = OpenSource(a);
   const std::unique_ptr<vlp::live::EpochListener> epochs = OpenEpochs(a);
+  const std::unique_ptr<vlp::live::FixSink> map = OpenMap(a, calibration);
   std::ostream& out = output.stream();
   vlp::live::LiveOptions options;
   std::vector<std::string> notes;
@@ -78,6 +125,7 @@ void RunLiveCommand(const LiveArgs& a) {
   options.joined_mid_stream = source->joins_mid_stream();
   options.max_windows = a.max_windows;
   options.epochs = epochs.get();
+  if (map) options.sinks.push_back(map.get());
   vlp::WarningCap warnings(std::cerr, "vlp live: " + source->name());
   vlp::live::LivePipeline pipeline(source->name(), calibration, options, out, warnings);
   pipeline.Header();
@@ -87,33 +135,44 @@ void RunLiveCommand(const LiveArgs& a) {
   limits.stop = &stop.flag();
   std::string failure;
   const vlp::live::StopReason reason = vlp::live::RunLive(*source, pipeline, limits, &failure);
-  out.flush();
-  if (!out) throw vlp::Error(output.name(), "write failed");
-  warnings.Summary();
-  std::cerr << "vlp live: stopped: " << vlp::live::StopReasonText(reason) << '\n';
-  pipeline.WriteSummary(std::cerr);
-  if (epochs) {
-    std::cerr << "vlp live: " << a.sync_chip << " line " << a.sync_line << ": " << epochs->edges_seen()
-              << " epoch edges\n";
+  // The summary, the output kept (or not), the exit status; then the map's last seconds.
+  auto conclude = [&] {
+    out.flush();
+    if (!out) throw vlp::Error(output.name(), "write failed");
+    warnings.Summary();
+    std::cerr << "vlp live: stopped: " << vlp::live::StopReasonText(reason) << '\n';
+    pipeline.WriteSummary(std::cerr);
+    if (epochs) {
+      std::cerr << "vlp live: " << a.sync_chip << " line " << a.sync_line << ": " << epochs->edges_seen()
+                << " epoch edges\n";
+    }
+    if (reason == vlp::live::StopReason::kSourceFailed) {
+      // The fixes before the failure are good: they are kept, and the run fails.
+      if (pipeline.windows_written() > 0) output.Commit();
+      throw vlp::Error(failure);
+    }
+    if (pipeline.windows_written() == 0) {
+      const size_t waiting = pipeline.stats().frames.before_config;
+      throw vlp::Error(source->name(), waiting > 0 ? "no window located: " + std::to_string(waiting) +
+                                                         " window reports came before any stream config "
+                                                         "(the firmware repeats it every config_every windows)"
+                                                   : std::string("no window reports received"));
+    }
+    output.Commit();
+    // As `vlp locate`: a run where no window could be located fails (exit 2);
+    // its lines, each with the reason in `status`, are kept.
+    if (pipeline.stats().fixes == 0) {
+      throw vlp::Error(source->name(), "no window could be located (" + pipeline.stats().first_no_fix + ")");
+    }
+  };
+  std::exception_ptr failed;
+  try {
+    conclude();
+  } catch (...) {
+    failed = std::current_exception();
   }
-  if (reason == vlp::live::StopReason::kSourceFailed) {
-    // The fixes before the failure are good: they are kept, and the run fails.
-    if (pipeline.windows_written() > 0) output.Commit();
-    throw vlp::Error(failure);
-  }
-  if (pipeline.windows_written() == 0) {
-    const size_t waiting = pipeline.stats().frames.before_config;
-    throw vlp::Error(source->name(), waiting > 0 ? "no window located: " + std::to_string(waiting) +
-                                                       " window reports came before any stream config "
-                                                       "(the firmware repeats it every config_every windows)"
-                                                 : std::string("no window reports received"));
-  }
-  output.Commit();
-  // As `vlp locate`: a run where no window could be located fails (exit 2);
-  // its lines, each with the reason in `status`, are kept.
-  if (pipeline.stats().fixes == 0) {
-    throw vlp::Error(source->name(), "no window could be located (" + pipeline.stats().first_no_fix + ")");
-  }
+  CloseMap(map.get(), a, stop.flag());
+  if (failed) std::rethrow_exception(failed);
 }
 
 const vlp::CommandRegistrar kRegistrar("live", [](CLI::App& app) {
@@ -142,6 +201,16 @@ const vlp::CommandRegistrar kRegistrar("live", [](CLI::App& app) {
   sub->add_option("--sync-line", args->sync_line,
                   "the firmware's epoch line: stamp each fix with its window's capture time from its edges\n"
                   "(t_host_ns..; without it, from the frames' arrival minus the assumed link latency)");
+  sub->add_option("--http", args->http,
+                  "serve the live map (docs/live-map.md) on [ADDR:]PORT, e.g. 8080 or 127.0.0.1:8080\n"
+                  "(address 127.0.0.1 unless given; port 0: any free port, its URL on stderr)");
+  sub->add_option("--http-bind", args->http_bind,
+                  "the map's address (default 127.0.0.1; 0.0.0.0: every interface, unauthenticated)");
+  sub->add_option("--http-linger-s", args->http_linger_s,
+                  "keep serving the map S seconds after the run ends (then at most 2 s more while\n"
+                  "connected pages read the end; Ctrl-C ends it)")
+      ->check(vlp::cli::NonNegative())
+      ->capture_default_str();
   sub->callback([args] { RunLiveCommand(*args); });
 });
 

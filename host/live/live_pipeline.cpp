@@ -160,7 +160,9 @@ void LivePipeline::WriteFix(const protocol::StreamConfig& config, const protocol
   const CaptureStamp stamp = StampWindow(edges, arrival_ns_, window_ns);
   line.insert(line.size() - 1, FormatCaptureStamp(stamp));
   out_ << line << std::flush;
-  for (FixSink* sink : options_.sinks) sink->TakeFix(LiveFix{fix, stamp, line});
+  if (options_.sinks.empty()) return;
+  const LiveStats counts = stats();
+  for (FixSink* sink : options_.sinks) sink->TakeFix(LiveFix{fix, stamp, line, &window.rows, &counts});
 }
 
 void LivePipeline::WriteSummary(std::ostream& out) const {

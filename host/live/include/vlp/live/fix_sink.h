@@ -5,16 +5,25 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "vlp/live/capture_stamp.h"
 #include "vlp/locate/locate_file.h"
+#include "vlp/rows/impact_row.h"
 
 namespace vlp::live {
+
+struct LiveStats;  // live_pipeline.h
 
 struct LiveFix {
   const locate::WindowFix& fix;  // as located: fix.fix.ok false for a window without a position
   const CaptureStamp& stamp;     // the window's capture interval in host time
   const std::string& csv_line;   // the line written to the fixes CSV (with its newline)
+  // Given by LivePipeline (null from a caller that has none): the window's
+  // impact rows as received (flags != 0: not used), and the run's counts up
+  // to and including this window.
+  const std::vector<rows::ImpactRow>* rows = nullptr;
+  const LiveStats* stats = nullptr;
 };
 
 class FixSink {
