@@ -47,8 +47,28 @@ fifo = os.path.join(OUT, "run.fifo")
 os.mkfifo(fifo)
 
 live = subprocess.Popen([VLP, "live", "--candump-file", fifo, "--calib", calib, "--out", fixes_csv, "--http", "0",
-                         "--http-linger-s", "120"], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+                         "--http-linger-s", "120", "--level"], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
 feed = open(fifo, "w")  # vlp opens it for reading: both opens return
+
+# The first half paced (as a link would bring it), then a pause until the
+# page has been looked at, then the rest. vlp reads the log's first bytes
+# before it serves the map, so the feed starts now.
+half = len(lines) // 2
+resume = threading.Event()
+
+
+def feeder():
+    for i, line in enumerate(lines):
+        if i == half:
+            resume.wait(120)
+        feed.write(line)
+        feed.flush()
+        time.sleep(0.01)
+    feed.close()
+
+
+writer = threading.Thread(target=feeder, daemon=True)
+writer.start()
 url = None
 stderr_lines = []
 deadline = time.monotonic() + 60
@@ -66,26 +86,8 @@ if url is None:
 drain = threading.Thread(target=lambda: stderr_lines.extend(live.stderr), daemon=True)
 drain.start()
 
-# The first half paced (as a link would bring it), then a pause until the
-# page has been looked at, then the rest.
-half = len(lines) // 2
-resume = threading.Event()
-
-
-def feeder():
-    for i, line in enumerate(lines):
-        if i == half:
-            resume.wait(120)
-        feed.write(line)
-        feed.flush()
-        time.sleep(0.01)
-    feed.close()
-
-
-writer = threading.Thread(target=feeder, daemon=True)
 try:
-    with Chromium(width=1200, height=760, timeout_s=60) as browser:
-        writer.start()
+    with Chromium(width=1200, height=880, timeout_s=60) as browser:
         browser.navigate(url)
         browser.wait_for("Number(document.body.dataset.fixes) >= 5", timeout_s=60)
         time.sleep(0.5)  # the first half has arrived by now
