@@ -69,8 +69,9 @@ int main(int argc, char** argv) {
       if ((i == 9 && k == 1) || i == 21) flags = kFlagLowSignal;
       if (i == 13) flags |= kFlagOverrun;
       const int16_t snr_cb = static_cast<int16_t>(flags ? 450 : 3800 + 40 * static_cast<int>(k) + (i % 7) * 15);
+      const uint32_t amplitude_q8 = static_cast<uint32_t>(256 * (900 - 5 * (i % 60)));
       r.emitter[k] = {id, static_cast<int32_t>(std::lround(x * 1e6)) + noise_nm(),
-                      static_cast<int32_t>(std::lround(y * 1e6)) + noise_nm(), static_cast<uint32_t>(256 * (900 - 5 * (i % 60))), snr_cb, flags};
+                      static_cast<int32_t>(std::lround(y * 1e6)) + noise_nm(), amplitude_q8, snr_cb, flags};
     }
     if (i == 13) r.emitter[0].flags = 0, r.emitter[1].flags = 0;  // the overrun spared two emitters' rows
     reports.push_back(r);

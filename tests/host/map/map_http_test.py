@@ -26,6 +26,7 @@ import re
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 import tomllib
 import urllib.error
@@ -265,6 +266,40 @@ with tempfile.TemporaryDirectory(prefix="vlp-map-http-") as tmp:
         _, err = process.communicate(timeout=30)
     check(process.returncode == 0, "vlp live exit %s: %s" % (process.returncode, err))
     check("fix events" in err, "the map's summary line: " + err)
+
+    # --http-linger-s 0 (the default): when the input ends, a page still
+    # connected gets the rest and `end`, then vlp exits by itself.
+    fifo = os.path.join(tmp, "run.fifo")
+    os.mkfifo(fifo)
+    with open(candump) as f:
+        log = f.readlines()
+    process = subprocess.Popen([VLP, "live", "--candump-file", fifo, "--calib", calib, "--out", os.devnull,
+                                "--http", "0"], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    with open(fifo, "w") as feed:
+        feed.writelines(log[:10])  # vlp reads the first bytes before it serves
+        feed.flush()
+        url = None
+        while url is None:
+            line = process.stderr.readline()
+            check(line != "", "vlp live printed its map URL")
+            if not line:
+                break
+            m = re.match(r"vlp live: map: (http://\S+/)$", line.strip())
+            url = m.group(1) if m else None
+        result = {}
+        reader = threading.Thread(target=lambda: result.update(events=read_events(url)))
+        reader.start()
+        time.sleep(0.5)  # connected while the input is still open
+        feed.writelines(log[10:])
+    reader.join(30)
+    try:
+        process.wait(timeout=30)
+    except subprocess.TimeoutExpired:
+        process.kill()
+    got = result.get("events", [])
+    check(process.returncode == 0, "linger 0: exit %s" % process.returncode)
+    check(got and got[-1][0] == "end" and len([e for e in got if e[0] == "fix"]) == windows,
+          "linger 0: the connected client got all %d fixes and end (%d events)" % (windows, len(got)))
 
     # --http-bind names the address; 127.0.0.1:0 as --http too.
     for args in (["--http", "0", "--http-bind", "127.0.0.1"], ["--http", "127.0.0.1:0"]):
