@@ -311,6 +311,19 @@ with tempfile.TemporaryDirectory(prefix="vlp-map-http-") as tmp:
             process.terminate()
             process.communicate(timeout=30)
 
+    # Told otherwise: every interface (and no loopback Host check).
+    process, url, _ = start_live(["--candump-file", candump, "--calib", calib, "--out", os.devnull, "--http", "0",
+                                  "--http-bind", "0.0.0.0"], 5)
+    try:
+        port = int(url.rsplit(":", 1)[1].strip("/"))
+        check(url.startswith("http://0.0.0.0:"), "--http-bind 0.0.0.0: " + url)
+        check(listening_addresses(port) == ["00000000"], "0.0.0.0: listening on %s" % listening_addresses(port))
+        status, _, _ = request("http://127.0.0.1:%d/" % port, headers={"Host": "robot.example:%d" % port})
+        check(status == 200, "0.0.0.0: a named Host: %s" % status)
+    finally:
+        process.terminate()
+        process.communicate(timeout=30)
+
     # Bad flags: one line, exit status 2.
     for args, message in [(["--http", "abc"], "vlp: error: --http: 'abc': expected [ADDR:]PORT"),
                           (["--http", "70000"], "vlp: error: --http: '70000': expected [ADDR:]PORT"),
