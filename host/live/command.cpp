@@ -4,8 +4,8 @@
 //           [--sync-chip C --sync-line N] [--http [ADDR:]PORT [--http-bind ADDR] [--http-linger-s S]]`
 #include <CLI/CLI.hpp>
 
+#include <atomic>
 #include <cmath>
-#include <exception>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -72,21 +72,25 @@ std::unique_ptr<vlp::live::FixSink> OpenMap(const LiveArgs& a, const vlp::calib:
 #endif
 }
 
-// After the run: the map serves --http-linger-s more, then lets its clients read the end.
-void CloseMap(vlp::live::FixSink* sink, const LiveArgs& a, const std::atomic<bool>& stop) {
+// At the end of the run: the map serves --http-linger-s more (Ctrl-C ends
+// it), then lets its clients read the end, stops and says what it sent.
+struct MapCloser {
+  vlp::live::FixSink* sink;
+  const LiveArgs& a;
+  const std::atomic<bool>& stop;
+  ~MapCloser() {
 #ifdef VLP_HAVE_MAP
-  auto* map = static_cast<vlp::map::MapServer*>(sink);
-  if (map == nullptr) return;
-  map->Linger(a.http_linger_s, &stop);
-  map->Stop();
-  std::cerr << "vlp live: map: " << map->events() << " fix events";
-  if (map->skipped_events() > 0) std::cerr << ", " << map->skipped_events() << " skipped for clients that fell behind";
-  if (map->refused_streams() > 0) std::cerr << ", " << map->refused_streams() << " event streams refused (too many)";
-  std::cerr << '\n';
-#else
-  (void)sink, (void)a, (void)stop;
+    auto* map = static_cast<vlp::map::MapServer*>(sink);  // OpenMap's
+    if (map == nullptr) return;
+    map->Linger(a.http_linger_s, &stop);
+    map->Stop();
+    std::cerr << "vlp live: map: " << map->events() << " fix events";
+    if (map->skipped_events() > 0) std::cerr << ", " << map->skipped_events() << " skipped for clients that fell behind";
+    if (map->refused_streams() > 0) std::cerr << ", " << map->refused_streams() << " event streams refused (too many)";
+    std::cerr << '\n';
 #endif
-}
+  }
+};
 
 // The epoch line, if --sync-line names one.
 std::unique_ptr<vlp::live::EpochListener> OpenEpochs(const LiveArgs& a) {
@@ -133,46 +137,38 @@ void RunLiveCommand(const LiveArgs& a) {
   vlp::live::RunLimits limits;
   limits.duration_s = a.duration_s;
   limits.stop = &stop.flag();
+  // However the run ends (after the summary, the output kept or not): the
+  // map serves --http-linger-s more, then lets its clients read the end.
+  const MapCloser map_closer{map.get(), a, stop.flag()};
   std::string failure;
   const vlp::live::StopReason reason = vlp::live::RunLive(*source, pipeline, limits, &failure);
-  // The summary, the output kept (or not), the exit status; then the map's last seconds.
-  auto conclude = [&] {
-    out.flush();
-    if (!out) throw vlp::Error(output.name(), "write failed");
-    warnings.Summary();
-    std::cerr << "vlp live: stopped: " << vlp::live::StopReasonText(reason) << '\n';
-    pipeline.WriteSummary(std::cerr);
-    if (epochs) {
-      std::cerr << "vlp live: " << a.sync_chip << " line " << a.sync_line << ": " << epochs->edges_seen()
-                << " epoch edges\n";
-    }
-    if (reason == vlp::live::StopReason::kSourceFailed) {
-      // The fixes before the failure are good: they are kept, and the run fails.
-      if (pipeline.windows_written() > 0) output.Commit();
-      throw vlp::Error(failure);
-    }
-    if (pipeline.windows_written() == 0) {
-      const size_t waiting = pipeline.stats().frames.before_config;
-      throw vlp::Error(source->name(), waiting > 0 ? "no window located: " + std::to_string(waiting) +
-                                                         " window reports came before any stream config "
-                                                         "(the firmware repeats it every config_every windows)"
-                                                   : std::string("no window reports received"));
-    }
-    output.Commit();
-    // As `vlp locate`: a run where no window could be located fails (exit 2);
-    // its lines, each with the reason in `status`, are kept.
-    if (pipeline.stats().fixes == 0) {
-      throw vlp::Error(source->name(), "no window could be located (" + pipeline.stats().first_no_fix + ")");
-    }
-  };
-  std::exception_ptr failed;
-  try {
-    conclude();
-  } catch (...) {
-    failed = std::current_exception();
+  out.flush();
+  if (!out) throw vlp::Error(output.name(), "write failed");
+  warnings.Summary();
+  std::cerr << "vlp live: stopped: " << vlp::live::StopReasonText(reason) << '\n';
+  pipeline.WriteSummary(std::cerr);
+  if (epochs) {
+    std::cerr << "vlp live: " << a.sync_chip << " line " << a.sync_line << ": " << epochs->edges_seen()
+              << " epoch edges\n";
   }
-  CloseMap(map.get(), a, stop.flag());
-  if (failed) std::rethrow_exception(failed);
+  if (reason == vlp::live::StopReason::kSourceFailed) {
+    // The fixes before the failure are good: they are kept, and the run fails.
+    if (pipeline.windows_written() > 0) output.Commit();
+    throw vlp::Error(failure);
+  }
+  if (pipeline.windows_written() == 0) {
+    const size_t waiting = pipeline.stats().frames.before_config;
+    throw vlp::Error(source->name(), waiting > 0 ? "no window located: " + std::to_string(waiting) +
+                                                       " window reports came before any stream config "
+                                                       "(the firmware repeats it every config_every windows)"
+                                                 : std::string("no window reports received"));
+  }
+  output.Commit();
+  // As `vlp locate`: a run where no window could be located fails (exit 2);
+  // its lines, each with the reason in `status`, are kept.
+  if (pipeline.stats().fixes == 0) {
+    throw vlp::Error(source->name(), "no window could be located (" + pipeline.stats().first_no_fix + ")");
+  }
 }
 
 const vlp::CommandRegistrar kRegistrar("live", [](CLI::App& app) {
