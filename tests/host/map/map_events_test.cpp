@@ -66,6 +66,18 @@ TEST(MapDocs, FieldTablesAreTheCodes) {
   EXPECT_EQ(tables.size(), std::size(expected));
 }
 
+TEST(MapDocs, LimitsAreTheCodes) {
+  std::ifstream in(std::string(VLP_SOURCE_DIR) + "/docs/live-map.md");
+  std::stringstream page;
+  page << in.rdbuf();
+  std::string text = page.str();
+  for (char& c : text) c = c == '\n' ? ' ' : c;
+  const MapOptions options;
+  EXPECT_NE(text.find("a history of the last " + std::to_string(options.history) + " fix events"), std::string::npos);
+  EXPECT_NE(text.find("At most " + std::to_string(options.max_streams) + " event streams"), std::string::npos);
+  EXPECT_NE(text.find("| `--http-bind ADDR` | `" + options.address + "` |"), std::string::npos);
+}
+
 TEST(MapEllipse, AxesAndAngleFromTheCovariance) {
   Ellipse e;
   ASSERT_TRUE(Ellipse95(4, 0, 1, &e));
