@@ -1,5 +1,6 @@
 #include "vlp/sim/adc.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -14,14 +15,11 @@ Adc::Adc(int bits, double full_scale) : bits_(bits), full_scale_(full_scale) {
 
 int16_t Adc::Convert(double value) {
   const long top = (1L << bits_) - 1;
-  long code = std::lround(value / full_scale_ * static_cast<double>(1L << bits_));
-  if (!std::isfinite(value) || code < 0) {
-    code = 0;
-    ++clipped_;
-  } else if (code > top) {
-    code = top;
-    ++clipped_;
-  }
+  long code = std::isfinite(value) ? std::lround(std::clamp(value / full_scale_, -1.0, 2.0) *
+                                                  static_cast<double>(1L << bits_))
+                                    : 0;
+  code = std::clamp(code, 0L, top);
+  if (code == 0 || code == top) ++clipped_;  // at a rail, as the receiver counts it
   return static_cast<int16_t>((code - (1L << (bits_ - 1))) * (1L << (16 - bits_)));
 }
 

@@ -48,12 +48,26 @@ LosGeometry LineOfSight(const Emitter& e, const Receiver& rx, const geometry::Po
   return g;
 }
 
+std::optional<Spot> DirectSpot(const Emitter& e, const Receiver& rx, const geometry::Pose<double>& pose) {
+  if (e.dark) return std::nullopt;
+  const LosGeometry los = LineOfSight(e, rx, pose);
+  if (!(los.visible && los.gain > 0.0)) return std::nullopt;
+  return Spot{los.x_mm, los.y_mm, los.gain * e.power_w};
+}
+
 std::vector<Spot> Spots(const Emitter& e, const Receiver& rx, const geometry::Pose<double>& pose,
                         const std::optional<Wall>& wall) {
   std::vector<Spot> spots;
-  const LosGeometry los = LineOfSight(e, rx, pose);
-  if (los.visible && los.gain > 0.0) spots.push_back({los.x_mm, los.y_mm, los.gain * e.power_w});
-  if (!wall) return spots;
+  if (const auto direct = DirectSpot(e, rx, pose)) spots.push_back(*direct);
+  const auto reflected = WallSpots(e, rx, pose, wall);
+  spots.insert(spots.end(), reflected.begin(), reflected.end());
+  return spots;
+}
+
+std::vector<Spot> WallSpots(const Emitter& e, const Receiver& rx, const geometry::Pose<double>& pose,
+                            const std::optional<Wall>& wall) {
+  std::vector<Spot> spots;
+  if (!wall || e.dark) return spots;
   const double m = LambertianOrder(e.half_power_angle_deg * kRadiansPerDegree);
   const auto& w = *wall;
   const std::array<double, 3> nu = w.edge_u_mm, nv = w.edge_v_mm;

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "vlp/common/error.h"
+#include "vlp/common/number_format.h"
 #include "vlp/common/toml_reader.h"
 #include "vlp/config/receiver_toml.h"
 #include "vlp/geometry/angle_units.h"
@@ -40,6 +41,15 @@ geometry::Pose<double> ReadPose(const TomlTable& t) {
   const auto p = Vec3(t, "position_mm");
   return {p[0], p[1], p[2], t.OptionalNumber("yaw_deg").value_or(0.0) * kRadiansPerDegree,
           t.OptionalNumber("roll_deg").value_or(0.0) * kRadiansPerDegree, t.OptionalNumber("pitch_deg").value_or(0.0) * kRadiansPerDegree};
+}
+
+double WindowS(const Scenario& s) { return static_cast<double>(s.window_samples) / s.sample_rate_hz; }
+
+// A circle's given duration, or a line's length over the speed.
+double PathDurationS(const Path& p) {
+  if (p.kind == Path::Kind::kCircle) return p.duration_s;
+  const double dx = p.to_mm[0] - p.from_mm[0], dy = p.to_mm[1] - p.from_mm[1], dz = p.to_mm[2] - p.from_mm[2];
+  return std::sqrt(dx * dx + dy * dy + dz * dz) / p.speed_mm_s;
 }
 
 }  // namespace
@@ -110,9 +120,13 @@ Scenario ReadScenario(const TomlDocument& doc) {
     w.corner_mm = Vec3(*t, "corner_mm");
     w.edge_u_mm = Vec3(*t, "edge_u_mm");
     w.edge_v_mm = Vec3(*t, "edge_v_mm");
-    w.reflectance = t->OptionalNumber("reflectance").value_or(w.reflectance);
+    w.reflectance = t->OptionalNumber("reflectance", 0.0, 1.0).value_or(w.reflectance);
     w.patches_u = static_cast<int>(t->OptionalInteger("patches_u", 1, 1 << 20).value_or(w.patches_u));
     w.patches_v = static_cast<int>(t->OptionalInteger("patches_v", 1, 1 << 20).value_or(w.patches_v));
+    const auto& u = w.edge_u_mm;
+    const auto& v = w.edge_v_mm;
+    const double area = std::hypot(u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]);
+    if (!(area > 0.0)) t->Fail("edge_v_mm", "parallel to edge_u_mm (or zero): the wall has no area");
     t->Finish();
     s.wall = w;
   }
@@ -138,6 +152,10 @@ Scenario ReadScenario(const TomlDocument& doc) {
     e.clock_ppm = t.OptionalNumber("clock_ppm").value_or(0.0);
     e.jitter_rms_s = t.OptionalNumber("jitter_ns").value_or(0.0) * 1e-9;
     e.delay_s = t.OptionalNumber("delay_s").value_or(0.0);
+    e.dark = t.OptionalBool("dark").value_or(false);
+    e.drift_hz_per_s = t.OptionalNumber("drift_hz_per_s").value_or(0.0);
+    if (e.drift_hz_per_s != 0.0 && e.modulation != Modulation::kSine)
+      t.Fail("drift_hz_per_s", "sine emitters only (a Kasami chip rate does not drift here)");
     for (const auto& h : t.NumberRows("harmonics", 2)) {
       if (h[0] != std::floor(h[0]) || std::fabs(h[0]) > 1e6)
         t.Fail("harmonics", "must be an array of [order, relative_amplitude] with a whole order");
@@ -145,6 +163,40 @@ Scenario ReadScenario(const TomlDocument& doc) {
     }
     t.Finish();
     s.emitters.push_back(e);
+  }
+  for (const TomlTable& t : top.TableArray("occlusion")) {
+    Occlusion o;
+    o.emitter = static_cast<int>(t.Integer("emitter", INT32_MIN, INT32_MAX));
+    if (!ids.count(o.emitter)) t.Fail("emitter", "no [[emitter]] has id " + std::to_string(o.emitter));
+    const bool time = t.Has("from_s") || t.Has("to_s");
+    const bool region = t.Has("region_x_mm") || t.Has("region_y_mm");
+    if (time == region) t.FailTable("give either from_s and to_s, or region_x_mm and region_y_mm");
+    if (time) {
+      o.kind = Occlusion::Kind::kTime;
+      o.from_s = t.Number("from_s", 0.0);
+      o.to_s = t.Number("to_s", 0.0);
+      if (!(o.to_s > o.from_s)) t.Fail("to_s", "must be > from_s");
+    } else {
+      o.kind = Occlusion::Kind::kRegion;
+      const auto x = t.Numbers("region_x_mm", 2), y = t.Numbers("region_y_mm", 2);
+      if (!(x[1] > x[0])) t.Fail("region_x_mm", "must be [min, max] with max > min");
+      if (!(y[1] > y[0])) t.Fail("region_y_mm", "must be [min, max] with max > min");
+      o.x_min_mm = x[0], o.x_max_mm = x[1], o.y_min_mm = y[0], o.y_max_mm = y[1];
+    }
+    t.Finish();
+    s.occlusions.push_back(o);
+  }
+  if (const auto t = top.OptionalTable("clipping")) {
+    ClippingBursts c;
+    const auto n = static_cast<int64_t>(s.window_samples);
+    c.every_windows = static_cast<long>(t->Integer("every_windows", 1, INT32_MAX));
+    c.first_window = static_cast<long>(t->OptionalInteger("first_window", 0, INT32_MAX).value_or(0));
+    c.samples = static_cast<size_t>(t->Integer("samples", 1, n));
+    c.offset_samples = static_cast<size_t>(
+        t->OptionalInteger("offset_samples", 0, n - static_cast<int64_t>(c.samples)).value_or(0));
+    c.high_rail = t->OptionalChoice<bool>("rail", {{"high", true}, {"low", false}}).value_or(true);
+    t->Finish();
+    s.clipping = c;
   }
   for (const TomlTable& t : top.TableArray("pose")) {
     HeldPose h;
@@ -176,6 +228,19 @@ Scenario ReadScenario(const TomlDocument& doc) {
   if (s.poses.empty() == !s.path.has_value())
     throw vlp::Error(path, "give the receiver motion as either [[pose]] entries or one [path]");
   ReceiverParamsOf(s);  // refuse now what receiver.toml could not hold
+  // A drifting tone must stay a tone (above 0 Hz) to the end of the capture
+  // (its length counted, not the poses made: a fuzzed path may be endless).
+  double windows = s.path ? std::max(1.0, std::ceil(PathDurationS(*s.path) / WindowS(s))) : 0.0;
+  for (const auto& h : s.poses) windows += h.windows;
+  const double end_s = windows * WindowS(s);
+  for (size_t j = 0; j < s.emitters.size(); ++j) {
+    const Emitter& e = s.emitters[j];
+    if (e.drift_hz_per_s == 0.0) continue;
+    const double f_end = EmitterWaveform(e, s.seed).FrequencyHz(end_s);
+    if (!(f_end > 0.0))
+      emitters[j].Fail("drift_hz_per_s", "takes the frequency to " + NumberForMessage(f_end) +
+                                             " Hz by the end of the capture (" + NumberForMessage(end_s) + " s)");
+  }
   return s;
 }
 
@@ -236,12 +301,8 @@ std::vector<geometry::Pose<double>> WindowPoses(const Scenario& s) {
     for (int i = 0; i < h.windows; ++i) out.push_back(h.pose);
   if (!s.path) return out;
   const Path& p = *s.path;
-  const double window_s = static_cast<double>(s.window_samples) / s.sample_rate_hz;
-  double duration = p.duration_s;
-  if (p.kind == Path::Kind::kLine) {
-    const double dx = p.to_mm[0] - p.from_mm[0], dy = p.to_mm[1] - p.from_mm[1], dz = p.to_mm[2] - p.from_mm[2];
-    duration = std::sqrt(dx * dx + dy * dy + dz * dz) / p.speed_mm_s;
-  }
+  const double window_s = WindowS(s);
+  const double duration = PathDurationS(p);
   const long windows = std::max(1L, std::lround(std::ceil(duration / window_s)));
   for (long w = 0; w < windows; ++w) {
     const double t = std::min((w + 0.5) * window_s, duration);

@@ -153,12 +153,21 @@ TEST(NoiseLevelTest, NoisePowerWithinTwoPercentOfTheRequest) {
 TEST(AdcTest, QuantisesClipsAndCounts) {
   Adc adc(12, 4.0);
   EXPECT_EQ(adc.Convert(2.0), 0);                // mid-scale
-  EXPECT_EQ(adc.Convert(0.0), -32768);           // zero input = code 0
-  EXPECT_EQ(adc.Convert(4.0 - adc.lsb()), 32752);  // top code 4095 << 4
+  EXPECT_EQ(adc.Convert(adc.lsb()), -32752);     // code 1
+  EXPECT_EQ(adc.Convert(4.0 - 2 * adc.lsb()), 32736);  // code 4094
   EXPECT_EQ(adc.clipped(), 0u);
+  EXPECT_EQ(adc.Convert(0.0), -32768);           // zero input = code 0: at the rail
+  EXPECT_EQ(adc.Convert(4.0 - adc.lsb()), 32752);  // top code 4095 << 4: at the rail
+  EXPECT_EQ(adc.clipped(), 2u);
   EXPECT_EQ(adc.Convert(5.0), 32752);
   EXPECT_EQ(adc.Convert(-1.0), -32768);
-  EXPECT_EQ(adc.clipped(), 2u);
+  EXPECT_EQ(adc.Convert(1e300), 32752);
+  EXPECT_EQ(adc.Convert(NAN), -32768);
+  EXPECT_EQ(adc.clipped(), 6u);
+  Adc full(16, 4.0);  // 16 bits: the rails are int16's
+  EXPECT_EQ(full.Convert(9.0), 32767);
+  EXPECT_EQ(full.Convert(-9.0), -32768);
+  EXPECT_EQ(full.clipped(), 2u);
   EXPECT_NEAR(adc.ToInput(adc.Convert(1.2345)), 1.2345, adc.lsb() / 2 + 1e-12);
   EXPECT_THROW(Adc(17, 1.0), vlp::Error);
 }

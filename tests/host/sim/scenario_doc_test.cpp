@@ -1,14 +1,20 @@
-// docs/scenario.md's key table against the scenario reader: the keys the
-// reader asks for, over scenarios that take each branch (noise kinds, path
-// kinds, sine and Kasami emitters), are exactly the keys the page lists.
+// docs/scenario.md against the code: the key table against the scenario
+// reader (the keys the reader asks for, over scenarios that take each branch:
+// noise kinds, path kinds, sine and Kasami emitters, both kinds of occlusion,
+// clipping bursts, are exactly the keys the page lists), and the truth.csv
+// table against the header WriteTruthCsv writes.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <set>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "support/doc_key_table.h"
 #include "vlp/common/toml_reader.h"
 #include "vlp/sim/scenario.h"
+#include "vlp/sim/simulator.h"
 
 namespace vlp::sim {
 namespace {
@@ -24,11 +30,16 @@ const char* kCommon =
 const char* kSineEmitter =
     "[[emitter]]\nid = 1\nposition_mm = [0, 0, 2900]\nfrequency_hz = 50000\nnormal = [0, 0, -1]\n"
     "half_power_angle_deg = 60.0\npower_w = 1.0\nmodulation_depth = 1.0\nmodulation = \"sine\"\n"
-    "harmonics = [[2, 0.01]]\nclock_ppm = 0.0\njitter_ns = 0.0\ndelay_s = 0.0\n";
+    "harmonics = [[2, 0.01]]\nclock_ppm = 0.0\njitter_ns = 0.0\ndelay_s = 0.0\ndark = false\ndrift_hz_per_s = 10.0\n";
 
 const char* kKasamiEmitter =
     "[[emitter]]\nid = 2\nposition_mm = [0, 0, 2900]\nfrequency_hz = 100000\nmodulation = \"kasami\"\n"
     "kasami_bits = 10\nkasami_index = 1\n";
+
+const char* kOcclusionTime = "[[occlusion]]\nemitter = 1\nfrom_s = 0.001\nto_s = 0.002\n";
+const char* kOcclusionRegion = "[[occlusion]]\nemitter = 1\nregion_x_mm = [-100, 100]\nregion_y_mm = [-100, 100]\n";
+const char* kClipping =
+    "[clipping]\nevery_windows = 10\nfirst_window = 0\nsamples = 50\noffset_samples = 0\nrail = \"high\"\n";
 
 const char* kPose = "[[pose]]\nposition_mm = [0, 0, 100]\nyaw_deg = 0.0\nroll_deg = 0.0\npitch_deg = 0.0\nwindows = 1\n";
 const char* kLine =
@@ -43,8 +54,8 @@ const char* kWall =
 TEST(ScenarioDoc, ThePageListsExactlyTheKeysTheReaderKnows) {
   const std::string variants[] = {
       std::string("method = \"iq\"\n") + kCommon + "[noise]\nsnr_dbhz = 62.0\nbandwidth_hz = 500000\n" + kWall +
-          kSineEmitter + kPose,
-      std::string(kCommon) + "[noise]\nsnr_db = 40.0\n" + kSineEmitter + kLine,
+          kSineEmitter + kOcclusionTime + kClipping + kPose,
+      std::string(kCommon) + "[noise]\nsnr_db = 40.0\n" + kSineEmitter + kOcclusionRegion + kLine,
       std::string(kCommon) + "[noise]\nrms_ua = 0.001\n" + kKasamiEmitter + kCircle,
   };
   std::set<std::string> asked;
@@ -55,6 +66,33 @@ TEST(ScenarioDoc, ThePageListsExactlyTheKeysTheReaderKnows) {
   }
   const auto keys = test_support::ReadDocKeyTable(VLP_SOURCE_DIR "/docs/scenario.md");
   EXPECT_EQ(asked, test_support::DocKeyNames(keys));
+}
+
+// The columns of the page's "## truth.csv" table ("`a`, `b`" cells name two), in order.
+std::vector<std::string> TruthColumnsOfThePage() {
+  std::ifstream in(VLP_SOURCE_DIR "/docs/scenario.md");
+  std::string line;
+  bool in_section = false;
+  std::vector<std::string> columns;
+  while (std::getline(in, line)) {
+    if (line.rfind("## ", 0) == 0) in_section = line == "## truth.csv";
+    if (!in_section || line.rfind("| `", 0) != 0) continue;
+    const std::string cell = line.substr(2, line.find(" |", 2) - 2);
+    for (size_t at = cell.find('`'); at != std::string::npos; at = cell.find('`', cell.find('`', at + 1) + 1)) {
+      const size_t end = cell.find('`', at + 1);
+      columns.push_back(cell.substr(at + 1, end - at - 1));
+    }
+  }
+  return columns;
+}
+
+TEST(ScenarioDoc, TheTruthTableListsTheColumnsWriteTruthCsvWrites) {
+  std::ostringstream csv;
+  WriteTruthCsv(csv, {});
+  std::vector<std::string> header;
+  std::stringstream line(csv.str().substr(0, csv.str().find('\n')));
+  for (std::string c; std::getline(line, c, ',');) header.push_back(c);
+  EXPECT_EQ(TruthColumnsOfThePage(), header);
 }
 
 }  // namespace

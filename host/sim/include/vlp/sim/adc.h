@@ -1,7 +1,10 @@
 // ADC model: a unipolar converter of `bits` bits spanning [0, full_scale) of
 // the input (photocurrent, uA), stored as signed 16-bit PCM with mid-scale at
 // 0 and the code left-aligned (code - 2^(bits-1)) << (16 - bits). Inputs
-// outside the range are clipped and counted.
+// outside the range are clipped; samples at a rail (code 0 or the top code,
+// clipped or not: the receiver cannot tell them apart) are counted. With 16
+// bits the rails are int16's, which `vlp replay` counts by default; with fewer
+// the top code (32752 for 12 bits) is not replay's rail (32767).
 #pragma once
 
 #include <cstdint>
@@ -14,7 +17,7 @@ class Adc {
   int16_t Convert(double value);
   // Input value represented by a stored sample (inverse of Convert up to rounding).
   double ToInput(int16_t sample) const;
-  uint64_t clipped() const { return clipped_; }
+  uint64_t clipped() const { return clipped_; }  // samples at a rail so far
   int bits() const { return bits_; }
   double lsb() const { return full_scale_ / static_cast<double>(1L << bits_); }
 

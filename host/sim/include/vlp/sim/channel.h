@@ -34,6 +34,11 @@ struct LosGeometry {
 
 LosGeometry LineOfSight(const Emitter& e, const Receiver& rx, const geometry::Pose<double>& pose);
 
+// The LOS spot, if visible (none for a dark emitter).
+std::optional<Spot> DirectSpot(const Emitter& e, const Receiver& rx, const geometry::Pose<double>& pose);
+// The wall patches' spots (none without a wall or for a dark emitter).
+std::vector<Spot> WallSpots(const Emitter& e, const Receiver& rx, const geometry::Pose<double>& pose,
+                            const std::optional<Wall>& wall);
 // Every spot of the emitter on the PSD: LOS first (if visible), then the wall's.
 std::vector<Spot> Spots(const Emitter& e, const Receiver& rx, const geometry::Pose<double>& pose,
                         const std::optional<Wall>& wall);

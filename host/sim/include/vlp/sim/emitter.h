@@ -1,8 +1,10 @@
 // LED emitter: placement, Lambertian beam and the modulating waveform.
 // Emitted optical power P(t) = P0 (1 + depth w(t')), with the emitter's own
 // clock t' = t (1 + ppm 1e-6) + delay + jitter, and
-//   FDMA:  w = sin(2 pi f t') + sum_h a_h sin(2 pi h f t')
+//   FDMA:  w = sin(theta) + sum_h a_h sin(h theta),  theta = 2 pi (f t' + d t'^2 / 2)
+//          (d: the drift in Hz/s, a fault: the tone leaves its band)
 //   CDMA:  w = c[floor(f t') mod L] sin(2 pi f t')  (Kasami BPSK, chip rate f).
+// A dark emitter (a fault: configured, no light) emits nothing.
 #pragma once
 
 #include <array>
@@ -36,6 +38,8 @@ struct Emitter {
   double jitter_rms_s = 0.0;
   double delay_s = 0.0;
   std::vector<Harmonic> harmonics;
+  bool dark = false;            // configured in receiver.toml, but no light
+  double drift_hz_per_s = 0.0;  // sine only: f(t') = frequency_hz + drift t'
 };
 
 class EmitterWaveform {
@@ -43,6 +47,9 @@ class EmitterWaveform {
   EmitterWaveform(const Emitter& e, uint64_t seed);
   // w at receiver time t (s) of sample `index` (the index keys the jitter).
   double Value(double t_s, uint64_t index) const;
+  // The tone's (or chip rate's) frequency at receiver time t (s), as the
+  // receiver sees it: (f + d t') (1 + ppm 1e-6), jitter left out.
+  double FrequencyHz(double t_s) const;
   const cdma::Chips& chips() const { return chips_; }
 
  private:

@@ -1,6 +1,7 @@
 // A simulation scenario (TOML, documented in docs/scenario.md): emitters,
 // receiver (lens, PSD, front end, ADC), noise, optional wall, and the receiver's
-// motion as held poses or a straight/circular path. Parsing is strict: a
+// motion as held poses or a straight/circular path; and the faults (a dark
+// emitter, occlusions, a wall reflection, frequency drift, clipping bursts). Parsing is strict: a
 // missing required key, a wrong type or an unknown key is a vlp::Error naming
 // the file and the key.
 #pragma once
@@ -47,6 +48,27 @@ struct Path {
   double yaw_rad = 0.0, roll_rad = 0.0, pitch_rad = 0.0;
 };
 
+// A fault: the line of sight of one emitter blocked (its wall reflection still
+// arrives), for samples with from_s <= t < to_s, or for the windows whose
+// receiver position (x, y of the window's pose) lies in a rectangle.
+struct Occlusion {
+  int emitter = 0;
+  enum class Kind { kTime, kRegion } kind = Kind::kTime;
+  double from_s = 0.0, to_s = 0.0;  // kTime
+  double x_min_mm = 0.0, x_max_mm = 0.0, y_min_mm = 0.0, y_max_mm = 0.0;  // kRegion
+};
+
+// A fault: ADC clipping bursts. In windows first_window + k every_windows the
+// four anodes sit at one rail for `samples` samples from offset_samples on.
+struct ClippingBursts {
+  long every_windows = 1;
+  long first_window = 0;
+  size_t samples = 1;
+  size_t offset_samples = 0;
+  bool high_rail = true;
+  bool InWindow(long w) const { return w >= first_window && (w - first_window) % every_windows == 0; }
+};
+
 struct Scenario {
   std::string file;
   double sample_rate_hz = 1e6;
@@ -58,6 +80,8 @@ struct Scenario {
   NoiseSpec noise;
   std::vector<Emitter> emitters;
   std::optional<Wall> wall;
+  std::vector<Occlusion> occlusions;
+  std::optional<ClippingBursts> clipping;
   std::vector<HeldPose> poses;
   std::optional<Path> path;
 };
