@@ -98,7 +98,7 @@ TEST(SimulateFaults, ADarkEmitterIsConfiguredButItsToneIsGone) {
     EXPECT_EQ(truth.Text(truth_rows.at({w, 1}), truth.Column("fault")), "none");
   }
   // The true calibration lists the dark emitter: it is configured.
-  EXPECT_NE(vlp::test_support::ReadFile(TempPath("fault_dark") + "/calib.toml").find("id = \"2\""), std::string::npos);
+  EXPECT_NE(vlp::test_support::ReadFile(TempPath("fault_dark") + "/calib.toml").find("\nid = 2\n"), std::string::npos);
 }
 
 // Emitter 1 blocked over windows 2-3 and the second half of window 5 (time

@@ -42,6 +42,34 @@ TEST(ScenarioTest, DefaultScenarioLoads) {
   EXPECT_EQ(s.receiver.adc_bits, 12);
 }
 
+// scenarios/faults/ (tools/bench-integrity): each file loads and holds its
+// fault and no other; together at least 10 000 windows (the bench's fixes).
+TEST(ScenarioTest, FaultScenariosEachHoldTheirFault) {
+  const std::string dir = std::string(VLP_SCENARIOS_DIR) + "/faults/";
+  size_t windows = 0;
+  for (const char* name : {"clean", "dark-emitter", "occlusion", "wall-reflection", "drift", "clipping"}) {
+    const Scenario s = LoadScenario(dir + name + ".toml");
+    windows += WindowPoses(s).size();
+    const std::string n = name;
+    size_t dark = 0, drifting = 0;
+    for (const Emitter& e : s.emitters) {
+      dark += e.dark;
+      drifting += e.drift_hz_per_s != 0.0;
+    }
+    EXPECT_EQ(dark, n == "dark-emitter" ? 1u : 0u) << n;
+    EXPECT_EQ(drifting, n == "drift" ? 1u : 0u) << n;
+    EXPECT_EQ(!s.occlusions.empty(), n == "occlusion") << n;
+    EXPECT_EQ(s.wall.has_value(), n == "wall-reflection") << n;
+    if (s.wall) {
+      EXPECT_NEAR(s.wall->reflectance, 0.5, 0.1) << n;
+    }
+    EXPECT_EQ(s.clipping.has_value(), n == "clipping") << n;
+    EXPECT_EQ(s.receiver.adc_bits, 16) << n << ": replay's clip count is the ADC's only with 16 bits";
+    EXPECT_GE(s.emitters.size() - dark, 4u) << n;
+  }
+  EXPECT_GE(windows, 10000u);
+}
+
 TEST(ScenarioTest, UnknownKeyIsAnErrorNamingFileAndKey) {
   const std::string path = WriteTemp("unknown.toml", std::string(kMinimal) + "[lens]\nfocal_mm = 8\n");
   try {
