@@ -18,6 +18,7 @@ set(VLP_HOST_MODULES
   decode      # measurement frames (UART/CAN) -> impact rows
   live        # `vlp live` (frames from SocketCAN/serial -> fixes) and `vlp board` (GPIO)
   reproduce   # paper table reproductions
+  report      # `vlp report`: the HTML page of a run (cairo plots)
   cli         # the `vlp` command
 )
 # Developers may build a subset (e.g. -DVLP_ONLY_MODULES="common;reference").

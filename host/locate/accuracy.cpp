@@ -12,9 +12,9 @@
 namespace vlp::locate {
 namespace {
 
-struct TruePose {
+struct TruePoseKey {
   double x, y, z, yaw;
-  bool operator<(const TruePose& o) const { return std::tie(x, y, z, yaw) < std::tie(o.x, o.y, o.z, o.yaw); }
+  bool operator<(const TruePoseKey& o) const { return std::tie(x, y, z, yaw) < std::tie(o.x, o.y, o.z, o.yaw); }
 };
 
 class Accumulator {
@@ -48,26 +48,40 @@ double WrapDegrees(double d) {
 
 }  // namespace
 
-AccuracyReport EvaluateFixes(const std::string& fixes_csv, const std::string& truth_csv,
-                             size_t skip_positions) {
+const std::vector<std::string>& TruthPoses::Columns() {
+  static const std::vector<std::string> columns = {"window", "rx_x_mm", "rx_y_mm", "rx_z_mm", "rx_yaw_deg"};
+  return columns;
+}
+
+TruthPoses TruthPoses::Read(const std::string& truth_csv) {
   const CsvTable truth = CsvTable::Read(truth_csv);
-  const size_t tw = truth.Column("window"), tx = truth.Column("rx_x_mm"), ty = truth.Column("rx_y_mm"),
-               tz = truth.Column("rx_z_mm"), tyaw = truth.Column("rx_yaw_deg");
-  // One true pose per window (truth has a row per window and emitter); poses
-  // numbered in order of first appearance.
-  std::map<long, TruePose> pose_of_window;
-  std::map<TruePose, size_t> position_index;
-  std::map<long, size_t> position_of_window;
+  const size_t tw = truth.Column(Columns()[0]), tx = truth.Column(Columns()[1]), ty = truth.Column(Columns()[2]),
+               tz = truth.Column(Columns()[3]), tyaw = truth.Column(Columns()[4]);
+  TruthPoses poses;
+  poses.path_ = truth_csv;
+  std::map<TruePoseKey, size_t> position_index;
   for (size_t r = 0; r < truth.num_rows(); ++r) {
     const long w = truth.Integer(r, tw);
-    if (pose_of_window.count(w)) continue;
-    const TruePose p{truth.Number(r, tx), truth.Number(r, ty), truth.Number(r, tz), truth.Number(r, tyaw)};
-    pose_of_window[w] = p;
+    if (poses.pose_of_window_.count(w)) continue;
+    const TruePoseKey p{truth.Number(r, tx), truth.Number(r, ty), truth.Number(r, tz), truth.Number(r, tyaw)};
     const auto it = position_index.emplace(p, position_index.size()).first;
-    position_of_window[w] = it->second;
+    poses.pose_of_window_[w] = {p.x, p.y, p.z, p.yaw, it->second};
   }
-  if (pose_of_window.empty()) throw Error(truth_csv, "no rows");
+  if (poses.pose_of_window_.empty()) throw Error(truth_csv, "no rows");
+  poses.num_positions_ = position_index.size();
+  return poses;
+}
 
+const TruePose& TruthPoses::OfWindow(long window, const std::string& fixes_csv) const {
+  const auto it = pose_of_window_.find(window);
+  if (it == pose_of_window_.end())
+    throw Error(fixes_csv, "window " + std::to_string(window) + " is not in " + path_);
+  return it->second;
+}
+
+AccuracyReport EvaluateFixes(const std::string& fixes_csv, const std::string& truth_csv,
+                             size_t skip_positions) {
+  const TruthPoses truth = TruthPoses::Read(truth_csv);
   const CsvTable fixes = CsvTable::Read(fixes_csv);
   const size_t fw = fixes.Column("window"), fx = fixes.Column("x_mm"), fy = fixes.Column("y_mm"),
                fz = fixes.Column("z_mm"), fyaw = fixes.Column("yaw_deg");
@@ -75,10 +89,8 @@ AccuracyReport EvaluateFixes(const std::string& fixes_csv, const std::string& tr
   Accumulator xy, xyz, yaw;
   std::map<size_t, bool> positions_seen;
   for (size_t r = 0; r < fixes.num_rows(); ++r) {
-    const long w = fixes.Integer(r, fw);
-    const auto it = pose_of_window.find(w);
-    if (it == pose_of_window.end()) throw Error(fixes_csv, "window " + std::to_string(w) + " is not in " + truth_csv);
-    const size_t position = position_of_window[w];
+    const TruePose& t = truth.OfWindow(fixes.Integer(r, fw), fixes_csv);
+    const size_t position = t.position;
     if (position < skip_positions) continue;
     ++report.windows;
     positions_seen[position] = true;
@@ -88,18 +100,17 @@ AccuracyReport EvaluateFixes(const std::string& fixes_csv, const std::string& tr
       ++report.without_fix;
       continue;
     }
-    const TruePose& t = it->second;
-    const double dxy = std::hypot(x - t.x, y - t.y);
+    const double dxy = std::hypot(x - t.x_mm, y - t.y_mm);
     xy.Add(dxy);
-    xyz.Add(std::hypot(dxy, z - t.z));
-    if (std::isfinite(yw)) yaw.Add(std::fabs(WrapDegrees(yw - t.yaw)));
+    xyz.Add(std::hypot(dxy, z - t.z_mm));
+    if (std::isfinite(yw)) yaw.Add(std::fabs(WrapDegrees(yw - t.yaw_deg)));
   }
   if (report.windows == 0) throw Error(fixes_csv, "no window left to evaluate");
   report.xy_mm = xy.Stats();
   report.xyz_mm = xyz.Stats();
   report.yaw_deg = yaw.Stats();
   report.positions = positions_seen.size();
-  report.skipped_positions = std::min(skip_positions, position_index.size());
+  report.skipped_positions = std::min(skip_positions, truth.num_positions());
   return report;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,29 @@ struct AccuracyReport {
   size_t without_fix = 0;      // windows with no fix (status not ok, NaN)
   size_t positions = 0;        // distinct true poses evaluated
   size_t skipped_positions = 0;
+};
+
+// truth.csv (`vlp simulate`) as the fixes are matched to it: one true pose
+// per window (its first row; truth has a row per window and emitter), the
+// poses numbered in order of first appearance. `vlp accuracy` and
+// `vlp report` both match by window through it.
+struct TruePose {
+  double x_mm, y_mm, z_mm, yaw_deg;
+  size_t position;  // index of the distinct pose, in order of first appearance
+};
+class TruthPoses {
+ public:
+  // The columns Read() needs.
+  static const std::vector<std::string>& Columns();
+  static TruthPoses Read(const std::string& truth_csv);  // throws "TRUTH: no rows" without one
+  // The true pose of a fixes CSV's window; throws "FIXES: window N is not in TRUTH".
+  const TruePose& OfWindow(long window, const std::string& fixes_csv) const;
+  size_t num_positions() const { return num_positions_; }
+
+ private:
+  std::string path_;
+  std::map<long, TruePose> pose_of_window_;
+  size_t num_positions_ = 0;
 };
 
 // skip_positions: leave out the windows of the first N distinct true poses
