@@ -77,8 +77,10 @@ Ticks NiceTicks(double lo, double hi, int target = 6) {
   const double norm = raw / mag;
   const double step = (norm < 1.5 ? 1 : norm < 3 ? 2 : norm < 7 ? 5 : 10) * mag;
   t.decimals = std::max(0, -static_cast<int>(std::floor(std::log10(step) + 1e-9)));
-  for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + step * 1e-9; v += step)
-    t.at.push_back(std::fabs(v) < step * 1e-9 ? 0.0 : v);
+  if (!std::isfinite(step) || !(step > 0)) return t;
+  // By index, so that no addition can stall on a step below the values' precision.
+  const double first = std::ceil(lo / step - 1e-9), last = std::floor(hi / step + 1e-9);
+  for (double i = first; i <= last && t.at.size() < 50; ++i) t.at.push_back(i == 0 ? 0.0 : i * step);
   return t;
 }
 
@@ -248,6 +250,7 @@ Plot TrackPlot(const ReportData& d) {
             for (const auto& p : bad) Cross(cr, a.X(p.first), a.Y(p.second), 3.5);
             cairo_stroke(cr);
             cairo_restore(cr);
+            if (good.empty() && bad.empty() && truth.empty()) return NoData(cr, a, "no window has a position");
             std::vector<LegendEntry> legend = {{"fix (ok, excluded)", [](cairo_t* c, double x, double y) {
                                                   Colour(c, kFixColour);
                                                   cairo_arc(c, x, y, 2.5, 0, 2 * M_PI);

@@ -196,6 +196,18 @@ TEST(ReportPlots, PngIsDecodableAtItsScale) {
   }
 }
 
+// Degenerate runs still draw: one window without a position; one fix and its truth.
+TEST(ReportPlots, ARunOfOneWindowDraws) {
+  const std::string none = WriteTempFile("one_none.csv", "window,x_mm,y_mm,status\n0,,,no_fix\n");
+  const ReportData d = ReadReportData(none, "", "");
+  for (const Plot& p : ReportPlots(d)) EXPECT_NE(RenderSvg(p).find("</svg>"), std::string::npos) << p.id;
+  const std::string one = WriteTempFile("one_fix.csv", "window,x_mm,y_mm,status\n0,1e6,1e6,ok\n");
+  const std::string truth = WriteTempFile("one_truth.csv", "window,rx_x_mm,rx_y_mm,rx_z_mm,rx_yaw_deg\n0,1e6,1e6,0,0\n");
+  const ReportData d1 = ReadReportData(one, truth, "");
+  EXPECT_EQ(SortedErrors(d1), std::vector<double>{0.0});
+  for (const Plot& p : ReportPlots(d1)) EXPECT_NE(RenderSvg(p).find("</svg>"), std::string::npos) << p.id;
+}
+
 TEST(ReportPlots, WhatIsDrawnFollowsTheInputs) {
   const auto run = WriteRun("which");
   auto ids = [](const ReportData& d) {

@@ -12,7 +12,8 @@
 namespace vlp::report {
 
 // In page order: "track" (always), "error_cdf" and "error_map" (with truth),
-// "snr" (with impacts), "status" (always).
+// "snr" (with impacts), "status" (always). The plots draw from `data`: it
+// must outlive them.
 std::vector<Plot> ReportPlots(const ReportData& data);
 
 // The page: the inputs, the status counts, the accuracy summary (with truth),
