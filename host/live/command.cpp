@@ -63,6 +63,7 @@ std::unique_ptr<vlp::live::FrameSource> OpenSource(const LiveArgs& a) {
 void RunLiveCommand(const LiveArgs& a) {
   if (a.duration_s < 0 || !std::isfinite(a.duration_s)) throw vlp::Error("--duration-s", "must be >= 0 seconds");
   std::vector<std::string> inputs{a.calib};
+  if (!a.flags.frames.empty()) inputs.push_back(a.flags.frames);
   for (const std::string* in : {&a.serial, &a.candump_file, &a.uart_file})
     if (!in->empty()) inputs.push_back(*in);
   vlp::OutputFile output(a.out, inputs);
@@ -73,6 +74,7 @@ void RunLiveCommand(const LiveArgs& a) {
   vlp::live::LiveOptions options;
   std::vector<std::string> notes;
   options.locate = vlp::locate::ToLocateOptions(a.flags, calibration, &notes);
+  options.frames = vlp::locate::ReadFramesFlag(a.flags);
   for (const std::string& n : notes) std::cerr << "vlp live: note: " << n << '\n';
   options.can_base = a.can_base;
   options.joined_mid_stream = source->joins_mid_stream();

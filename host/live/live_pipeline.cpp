@@ -6,6 +6,7 @@
 #include "vlp/decode/window_rows.h"
 #include "vlp/locate/impacts_file.h"
 #include "vlp/locate/locate_file.h"
+#include "vlp/locate/locate_flags.h"
 #include "vlp/rows/impact_row.h"
 
 namespace vlp::live {
@@ -139,8 +140,8 @@ void LivePipeline::WriteFix(const protocol::StreamConfig& config, const protocol
   }
   CheckCounters(w, where);
   std::vector<std::string> notes;
-  const std::vector<locate::WindowFix> fixes =
-      locate::LocateWindows(calibration_, {window}, options_.locate, &notes);
+  std::vector<locate::WindowFix> fixes = locate::LocateWindows(calibration_, {window}, options_.locate, &notes);
+  if (options_.frames) locate::ApplyOutputFrame(*options_.frames, &fixes.front());
   for (const std::string& n : notes)
     if (notes_.insert(n).second) warn_ << "vlp live: note: " << n << '\n';
   const locate::WindowFix& fix = fixes.front();

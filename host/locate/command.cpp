@@ -1,9 +1,10 @@
 // `vlp locate IMPACTS.csv --calib calib.toml [--height-mm H | --compute-height] [--yaw-deg Y]
-//  [--psd-length-mm X,Y] [--out FILE]`
+//  [--psd-length-mm X,Y] [--frames frames.toml] [--out FILE]`
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "vlp/calib/calibration_file.h"
 #include "vlp/common/command_registry.h"
@@ -21,12 +22,17 @@ struct LocateArgs {
 };
 
 void Run(const LocateArgs& a) {
-  vlp::OutputFile out(a.out, {a.impacts, a.calib});
+  std::vector<std::string> inputs{a.impacts, a.calib};
+  if (!a.flags.frames.empty()) inputs.push_back(a.flags.frames);
+  vlp::OutputFile out(a.out, inputs);
   const vlp::calib::Calibration calibration = vlp::calib::ReadCalibration(a.calib);
+  const std::optional<vlp::frames::FrameSetup> frames = vlp::locate::ReadFramesFlag(a.flags);
   const auto windows = vlp::locate::ReadImpactWindows(a.impacts);
   std::vector<std::string> notes;
   const vlp::locate::LocateOptions options = vlp::locate::ToLocateOptions(a.flags, calibration, &notes);
-  const auto fixes = vlp::locate::LocateWindows(calibration, windows, options, &notes);
+  auto fixes = vlp::locate::LocateWindows(calibration, windows, options, &notes);
+  if (frames)
+    for (auto& f : fixes) vlp::locate::ApplyOutputFrame(*frames, &f);
   for (const auto& n : notes) std::fprintf(stderr, "vlp locate: note: %s\n", n.c_str());
   size_t good = 0;
   const vlp::locate::WindowFix* first_bad = nullptr;

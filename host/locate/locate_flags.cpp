@@ -4,6 +4,7 @@
 
 #include "vlp/common/cli_options.h"
 #include "vlp/common/error.h"
+#include "vlp/frames/output_frame.h"
 
 namespace vlp::locate {
 namespace {
@@ -37,6 +38,9 @@ void AddLocateFlags(CLI::App* sub, LocateFlags* flags) {
       ->delimiter(',')
       ->expected(2)
       ->check(vlp::cli::Finite());
+  sub->add_option("--frames", flags->frames,
+                  "frames.toml: write the robot body's pose in this output frame (ENU or NED, origin, yaw;\n"
+                  "the sensor's lever arm and mounting; docs/frames.md). Default: the sensor's pose in the site frame");
 }
 
 LocateOptions ToLocateOptions(const LocateFlags& flags, const calib::Calibration& calibration,
@@ -71,6 +75,31 @@ LocateOptions ToLocateOptions(const LocateFlags& flags, const calib::Calibration
                      std::string(flags.psd_length_mm.empty() ? "" : "; impacts bounded by --psd-length-mm"));
   }
   return o;
+}
+
+std::optional<frames::FrameSetup> ReadFramesFlag(const LocateFlags& flags) {
+  if (flags.frames.empty()) return std::nullopt;
+  return frames::ReadFrames(flags.frames);
+}
+
+void ApplyOutputFrame(const frames::FrameSetup& setup, WindowFix* w) {
+  Fix& fix = w->fix;
+  const auto& p = fix.pose;
+  for (const double v : {p.x_mm, p.y_mm, p.z_mm, p.yaw_rad, p.roll_rad, p.pitch_rad})
+    if (!std::isfinite(v)) return;
+  frames::PoseWithCovariance out;
+  std::string why;
+  if (!frames::ToOutputFrame(setup, fix.pose, fix.covariance, &out, &why)) {
+    const double nan = std::nan("");
+    fix.ok = false;
+    fix.error = why;
+    fix.pose = {nan, nan, nan, nan, nan, nan};
+    fix.covariance.setZero();
+    fix.quality = 0;
+    return;
+  }
+  fix.pose = out.pose;
+  fix.covariance = out.covariance;
 }
 
 }  // namespace vlp::locate

@@ -7,6 +7,7 @@
 
 #include <random>
 
+#include "pose_test_util.h"
 #include "vlp/geometry/angle_units.h"
 
 namespace vlp::frames {
@@ -17,21 +18,7 @@ using geometry::Pose;
 
 constexpr double kDeg = kRadiansPerDegree;
 
-Eigen::Matrix3d RotationOf(const Pose<double>& p) {
-  return (Eigen::AngleAxisd(p.yaw_rad, Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(p.pitch_rad, Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(p.roll_rad, Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
-}
-
-void ExpectPose(const Pose<double>& got, const Pose<double>& want, double tol = 1e-12) {
-  EXPECT_NEAR(got.x_mm, want.x_mm, tol);
-  EXPECT_NEAR(got.y_mm, want.y_mm, tol);
-  EXPECT_NEAR(got.z_mm, want.z_mm, tol);
-  EXPECT_NEAR(got.yaw_rad, want.yaw_rad, tol);
-  EXPECT_NEAR(got.roll_rad, want.roll_rad, tol);
-  EXPECT_NEAR(got.pitch_rad, want.pitch_rad, tol);
-}
+void ExpectPose(const Pose<double>& got, const Pose<double>& want) { frames::ExpectPose(got, want, 1e-12); }
 
 TEST(SwapEnuNed, LevelBodyFacingEastIsYaw90InNed) {
   // ENU yaw 0: body x along east. NED yaw is from north, clockwise: 90°.
@@ -75,7 +62,7 @@ TEST(SwapEnuNed, IsItsOwnInverse) {
     const PoseCovariance c = a * a.transpose();
     const auto once = SwapEnuNed(p, c);
     const auto twice = SwapEnuNed(once.pose, once.covariance);
-    ExpectPose(twice.pose, p, 1e-9);
+    frames::ExpectPose(twice.pose, p, 1e-9);
     EXPECT_LT((twice.covariance - c).norm(), 1e-9 * c.norm()) << i;
   }
 }

@@ -8,6 +8,7 @@
 
 #include <random>
 
+#include "pose_test_util.h"
 #include "vlp/geometry/angle_units.h"
 
 namespace vlp::frames {
@@ -38,18 +39,7 @@ PoseWithCovariance Out(const FrameSetup& f, const Pose<double>& p, const PoseCov
 }
 
 void ExpectPose(const Pose<double>& got, const Pose<double>& want, double tol = 1e-9) {
-  EXPECT_NEAR(got.x_mm, want.x_mm, tol);
-  EXPECT_NEAR(got.y_mm, want.y_mm, tol);
-  EXPECT_NEAR(got.z_mm, want.z_mm, tol);
-  EXPECT_NEAR(got.yaw_rad, want.yaw_rad, tol);
-  EXPECT_NEAR(got.roll_rad, want.roll_rad, tol);
-  EXPECT_NEAR(got.pitch_rad, want.pitch_rad, tol);
-}
-
-Eigen::Matrix3d Rotation(double yaw, double roll, double pitch) {
-  return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
+  frames::ExpectPose(got, want, tol);
 }
 
 Eigen::Isometry3d Iso(const Pose<double>& p) {

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <ostream>
 #include <set>
 #include <string>
@@ -18,6 +19,7 @@
 #include "vlp/live/epoch_listener.h"
 #include "vlp/live/fix_sink.h"
 #include "vlp/decode/frame_tracker.h"
+#include "vlp/frames/frames_file.h"
 #include "vlp/locate/locate.h"
 #include "vlp/protocol/can_mapping.h"
 #include "vlp/protocol/uart_link.h"
@@ -38,6 +40,10 @@ struct LiveOptions {
   EpochListener* epochs = nullptr;
   // Further outputs (MAVLink, the live map), each given every window written.
   std::vector<FixSink*> sinks;
+  // --frames: every window's pose (CSV and sinks) is the body's in this
+  // output frame (docs/frames.md; its axes: frames->output.axes, ENU or NED);
+  // nullopt: the sensor's pose in the site frame (x, y horizontal, z up).
+  std::optional<frames::FrameSetup> frames;
 };
 
 struct LiveStats {
