@@ -15,6 +15,7 @@
 #include "vlp/calib/calibration_file.h"
 #include "vlp/common/csv_table.h"
 #include "vlp/frames/frames_file.h"
+#include "vlp/frames/pose_covariance.h"
 #include "vlp/geometry/angle_units.h"
 #include "vlp/locate/impacts_file.h"
 #include "vlp/locate/locate_file.h"
@@ -163,6 +164,29 @@ TEST(FramesCli, ABadFramesFileIsOneLineAndNothingIsWritten) {
   EXPECT_EQ(RunVlp("locate " + f.impacts + " --calib " + f.calib + " --frames " + f.frames + " --out " + f.frames, &err),
             2);
   EXPECT_NE(ReadFile(f.frames).find("[mount]"), std::string::npos);
+}
+
+TEST(FramesCli, ABodyAtPitch90LosesItsFixAndAWindowWithoutAPoseIsLeftAlone) {
+  frames::FrameSetup setup;
+  setup.mount.pitch_rad = 90 * kRadiansPerDegree;  // sensor pitched 90° on the body, seen level
+  WindowFix w{7, 0.7, {}, {}};
+  w.fix.ok = true;
+  w.fix.quality = 80;
+  w.fix.covariance.setIdentity();
+  ApplyOutputFrame(setup, &w);
+  EXPECT_FALSE(w.fix.ok);
+  EXPECT_EQ(w.fix.quality, 0);
+  EXPECT_NE(w.fix.error.find("pitch is ±90 deg"), std::string::npos) << w.fix.error;
+  EXPECT_TRUE(std::isnan(w.fix.pose.x_mm) && std::isnan(w.fix.pose.yaw_rad));
+  EXPECT_EQ(w.fix.covariance, frames::PoseCovariance::Zero());
+
+  WindowFix none{8, 0.8, {}, {}};
+  const double nan = std::nan("");
+  none.fix.error = "fewer than 2 emitters";
+  none.fix.pose = {nan, nan, nan, nan, nan, nan};
+  ApplyOutputFrame(frames::FrameSetup{}, &none);
+  EXPECT_EQ(none.fix.error, "fewer than 2 emitters");
+  EXPECT_TRUE(std::isnan(none.fix.pose.x_mm));
 }
 
 }  // namespace
