@@ -112,8 +112,8 @@ void WriteCalibration(const std::string& path, const Calibration& c) {
   out.Commit();
 }
 
-void WriteCalibration(std::ostream& out, const Calibration& c) {
-  out << "# Written by `vlp calibrate`; read by `vlp locate`. Angles in degrees, lengths in mm.\n"
+void WriteCalibration(std::ostream& out, const Calibration& c, const char* written_by) {
+  out << "# Written by `" << written_by << "`; read by `vlp locate`. Angles in degrees, lengths in mm.\n"
       << "# sigma_* are 1-sigma uncertainties from ceres::Covariance (0 = held fixed).\n"
       << "[receiver]\n"
       << "f_mm = " << Num(c.intrinsics.f_mm) << "\n"

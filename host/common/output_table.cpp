@@ -17,6 +17,8 @@ std::string Fixed(double v, int decimals) {
   return WithoutNegativeZeros(buffer);
 }
 
+}  // namespace
+
 std::string JsonString(const std::string& s) {
   std::string out = "\"";
   for (const char c : s) {
@@ -25,7 +27,7 @@ std::string JsonString(const std::string& s) {
       out += c;
     } else if (static_cast<unsigned char>(c) < 0x20) {
       char u[8];
-      std::snprintf(u, sizeof u, "\\u%04x", c);
+      std::snprintf(u, sizeof u, "\\u%04x", static_cast<unsigned>(c));
       out += u;
     } else {
       out += c;
@@ -33,6 +35,8 @@ std::string JsonString(const std::string& s) {
   }
   return out + "\"";
 }
+
+namespace {
 
 std::string CsvCell(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;

@@ -1,3 +1,4 @@
+#include "vlp/common/output_table.h"
 #include "vlp/map/map_events.h"
 
 #include <cmath>
@@ -265,23 +266,6 @@ bool Ellipse95(double xx, double xy, double yy, Ellipse* ellipse) {
   if (angle <= -90) angle += 180;
   ellipse->angle_deg = angle;
   return true;
-}
-
-std::string JsonString(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char u[8];
-      std::snprintf(u, sizeof u, "\\u%04x", static_cast<unsigned>(c));
-      out += u;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
 }
 
 }  // namespace vlp::map

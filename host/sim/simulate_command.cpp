@@ -76,7 +76,7 @@ const vlp::CommandRegistrar kRegistrar("simulate", [](CLI::App& app) {
     wav.Close();
     vlp::sim::WriteTruthCsv(truth_file.stream(), truth);
     vlp::sim::WriteReceiverToml(receiver_file.stream(), s);
-    if (calib_file) vlp::calib::WriteCalibration(calib_file->stream(), TrueCalibration(s));
+    if (calib_file) vlp::calib::WriteCalibration(calib_file->stream(), TrueCalibration(s), "vlp simulate --true-calib");
     wav_file.Commit();
     truth_file.Commit();
     receiver_file.Commit();

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "vlp/common/error.h"
+#include "vlp/common/output_table.h"
 #include "vlp/live/live_pipeline.h"
 #include "vlp/map/map_events.h"
 #include "vlp/map/map_server.h"

@@ -43,6 +43,7 @@ Calibration ReadCalibration(const std::string& path);
 Calibration ReadCalibration(const TomlDocument& doc);
 // Replaces `path` atomically (vlp/common/output_file.h).
 void WriteCalibration(const std::string& path, const Calibration& calibration);
-void WriteCalibration(std::ostream& out, const Calibration& calibration);
+// written_by: the header comment's writer (`vlp simulate --true-calib` writes the truth).
+void WriteCalibration(std::ostream& out, const Calibration& calibration, const char* written_by = "vlp calibrate");
 
 }  // namespace vlp::calib

@@ -13,6 +13,9 @@
 
 namespace vlp {
 
+// A JSON string literal of s (quotes, backslashes and control characters escaped).
+std::string JsonString(const std::string& s);
+
 enum class TableFormat { kText, kCsv, kJson };
 
 // --format text|csv|json on sub (default text), stored in *format.

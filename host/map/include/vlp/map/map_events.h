@@ -48,7 +48,5 @@ struct Ellipse {
 };
 bool Ellipse95(double xx, double xy, double yy, Ellipse* ellipse);
 
-// A JSON string literal (quotes, backslashes and control characters escaped).
-std::string JsonString(const std::string& text);
 
 }  // namespace vlp::map
