@@ -109,7 +109,8 @@ void LivePipeline::WriteFix(const protocol::StreamConfig& config, const protocol
   // The frames' integer rows go to locate as they are (no text in between),
   // the same values `vlp decode | vlp locate` reads back from the CSV.
   const uint64_t first_sample = uint64_t{w.window_index} * config.window_samples;
-  locate::ImpactWindow window{w.window_index, rows::WindowStartNs(first_sample, config.sample_rate_hz), {}};
+  locate::ImpactWindow window{w.window_index, rows::WindowStartNs(first_sample, config.sample_rate_hz), {},
+                              config.window_samples};
   try {
     window.rows = decode::WindowRows(config, w, source_ + ": " + where);
   } catch (const Error& e) {
@@ -144,10 +145,16 @@ void LivePipeline::WriteFix(const protocol::StreamConfig& config, const protocol
   for (const std::string& n : notes)
     if (notes_.insert(n).second) warn_ << "vlp live: note: " << n << '\n';
   const locate::WindowFix& fix = fixes.front();
-  if (fix.fix.ok) {
+  switch (fix.verdict) {
+    case locate::Verdict::kOk: ++stats_.ok; break;
+    case locate::Verdict::kExcluded: ++stats_.excluded; break;
+    case locate::Verdict::kInconsistent: ++stats_.inconsistent; break;
+    case locate::Verdict::kNoFix: ++stats_.no_fix_status; break;
+  }
+  if (fix.located()) {
     ++stats_.fixes;
   } else {
-    if (stats_.no_fix == 0) stats_.first_no_fix = "window " + std::to_string(fix.window) + ": " + fix.fix.error;
+    if (stats_.no_fix == 0) stats_.first_no_fix = "window " + std::to_string(fix.window) + ": " + locate::WhyNotLocated(fix);
     ++stats_.no_fix;
   }
   std::string line = locate::FixCsvLine(fix);
@@ -166,7 +173,8 @@ void LivePipeline::WriteFix(const protocol::StreamConfig& config, const protocol
 void LivePipeline::WriteSummary(std::ostream& out) const {
   const LiveStats s = stats();
   out << "vlp live: " << source_ << ": " << windows_written() << " windows (" << s.fixes << " located, "
-      << s.no_fix << " without a fix), " << s.frames.configs << " stream configs; " << s.frames.rejected
+      << s.no_fix << " without a fix), statuses: " << s.ok << " ok, " << s.excluded << " excluded, "
+      << s.inconsistent << " inconsistent, " << s.no_fix_status << " no_fix; " << s.frames.configs << " stream configs; " << s.frames.rejected
       << " frames rejected";
   std::string reasons;
   for (size_t i = 1; i < s.frames.by_status.size(); ++i) {

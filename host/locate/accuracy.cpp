@@ -12,6 +12,8 @@
 namespace vlp::locate {
 namespace {
 
+constexpr size_t kNoColumn = static_cast<size_t>(-1);
+
 struct TruePose {
   double x, y, z, yaw;
   bool operator<(const TruePose& o) const { return std::tie(x, y, z, yaw) < std::tie(o.x, o.y, o.z, o.yaw); }
@@ -71,6 +73,7 @@ AccuracyReport EvaluateFixes(const std::string& fixes_csv, const std::string& tr
   const CsvTable fixes = CsvTable::Read(fixes_csv);
   const size_t fw = fixes.Column("window"), fx = fixes.Column("x_mm"), fy = fixes.Column("y_mm"),
                fz = fixes.Column("z_mm"), fyaw = fixes.Column("yaw_deg");
+  const size_t fs = fixes.HasColumn("status") ? fixes.Column("status") : kNoColumn;
   AccuracyReport report;
   Accumulator xy, xyz, yaw;
   std::map<size_t, bool> positions_seen;
@@ -82,9 +85,12 @@ AccuracyReport EvaluateFixes(const std::string& fixes_csv, const std::string& tr
     if (position < skip_positions) continue;
     ++report.windows;
     positions_seen[position] = true;
-    const double x = fixes.NumberAllowNan(r, fx), y = fixes.NumberAllowNan(r, fy),
-                 z = fixes.NumberAllowNan(r, fz), yw = fixes.NumberAllowNan(r, fyaw);
-    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) {
+    // A window without a fix: empty pose fields (or nan, before the
+    // integrity statuses), or a status other than ok / excluded:ID.
+    const auto value = [&](size_t c) { return fixes.Text(r, c).empty() ? NAN : fixes.NumberAllowNan(r, c); };
+    const double x = value(fx), y = value(fy), z = value(fz), yw = value(fyaw);
+    const bool flagged = fs != kNoColumn && fixes.Text(r, fs) != "ok" && fixes.Text(r, fs).rfind("excluded:", 0) != 0;
+    if (flagged || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) {
       ++report.without_fix;
       continue;
     }

@@ -31,18 +31,18 @@ void Run(const LocateArgs& a) {
   size_t good = 0;
   const vlp::locate::WindowFix* first_bad = nullptr;
   for (const auto& f : fixes) {
-    if (f.fix.ok) ++good;
+    if (f.located()) ++good;
     else if (first_bad == nullptr) first_bad = &f;
   }
   if (good == 0) {
     throw vlp::Error(a.impacts, "no window could be located (window " + std::to_string(first_bad->window) +
-                                    ": " + first_bad->fix.error + ")");
+                                    ": " + vlp::locate::WhyNotLocated(*first_bad) + ")");
   }
   vlp::locate::WriteFixesCsv(out.stream(), fixes);
   out.Commit();
   if (first_bad != nullptr) {
     std::fprintf(stderr, "vlp locate: %zu of %zu windows without a fix (first: window %" PRIu32 ": %s)\n",
-                 fixes.size() - good, fixes.size(), first_bad->window, first_bad->fix.error.c_str());
+                 fixes.size() - good, fixes.size(), first_bad->window, vlp::locate::WhyNotLocated(*first_bad).c_str());
   }
   vlp::FlushStdout();
 }
@@ -55,7 +55,7 @@ const vlp::CommandRegistrar kRegistrar("locate", [](CLI::App& app) {
       "1 valid emitter: x,y (needs --yaw-deg; height known); 2: x,y,yaw (height known or\n"
       "--compute-height); >=3: full pose (or level with --level). Height defaults to plane_z_mm of calib.toml.\n"
       "Output columns: window,t_s,x_mm,y_mm,z_mm,yaw_deg,roll_deg,pitch_deg,emitters_used,\n"
-      "residual_um,sigma_x_mm,sigma_y_mm,sigma_z_mm,sigma_yaw_deg,status");
+      "residual_um,sigma_x_mm,sigma_y_mm,sigma_z_mm,sigma_yaw_deg,status,quality,detail");
   sub->add_option("impacts", args->impacts, "IMPACTS.csv written by `vlp replay` or `vlp decode` (docs/impact-rows.md)")->required();
   sub->add_option("--calib", args->calib, "calib.toml written by `vlp calibrate`")->required();
   vlp::locate::AddLocateFlags(sub, &args->flags);

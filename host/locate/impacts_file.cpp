@@ -1,5 +1,6 @@
 #include "vlp/locate/impacts_file.h"
 
+#include <cstdint>
 #include <map>
 #include <utility>
 
@@ -16,6 +17,15 @@ std::vector<ImpactWindow> GroupByWindow(const std::vector<rows::ImpactRow>& rows
     if (inserted) windows.push_back({row.window, row.t_ns, {}});
     windows[it->second].rows.push_back(row);
   }
+  uint32_t samples = 0;
+  for (const auto& row : rows) {
+    if (row.window > 0 && row.first_sample > 0 && row.first_sample % row.window == 0 &&
+        row.first_sample / row.window <= UINT32_MAX) {
+      samples = static_cast<uint32_t>(row.first_sample / row.window);
+      break;
+    }
+  }
+  for (auto& w : windows) w.window_samples = samples;
   return windows;
 }
 

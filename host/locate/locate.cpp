@@ -3,10 +3,14 @@
 #include <ceres/tiny_solver.h>
 #include <ceres/tiny_solver_autodiff_function.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <cmath>
 #include <limits>
 #include <utility>
+
+#include "vlp/locate/impact_noise.h"
 
 namespace vlp::locate {
 namespace {
@@ -31,7 +35,33 @@ bool Prepare(const ReceiverModel& model, EmitterObservation* o, std::string* why
     }
   }
   geometry::UndistortImpact(model.intrinsics, o->x_mm, o->y_mm, &o->xu_mm, &o->yu_mm);
+  const double* c = o->covariance_mm2;
+  o->whiten[0] = o->whiten[1] = o->whiten[2] = 0;
+  if (c[0] != 0 || c[1] != 0 || c[2] != 0) {
+    Eigen::Matrix2d measured;
+    measured << c[0], c[1], c[1], c[2];
+    const Eigen::Matrix2d j = UndistortionJacobian(model.intrinsics, o->x_mm, o->y_mm);
+    const Eigen::Matrix2d undistorted = j * measured * j.transpose();
+    const Eigen::LLT<Eigen::Matrix2d> llt(undistorted);
+    if (!measured.allFinite() || llt.info() != Eigen::Success || !(llt.matrixL()(1, 1) > 0)) {
+      *why = "impact point covariance is not positive definite";
+      return false;
+    }
+    const Eigen::Matrix2d w = llt.matrixL().solve(Eigen::Matrix2d::Identity());  // L^-1, lower triangular
+    o->whiten[0] = w(0, 0);
+    o->whiten[1] = w(1, 0);
+    o->whiten[2] = w(1, 1);
+  }
   return true;
+}
+
+// W^-1 of an observation's whitening (impact-noise units back to mm).
+Eigen::Matrix2d Unwhitening(const ReceiverModel& model, const EmitterObservation& o) {
+  const double* w = o.whiten;
+  if (w[0] == 0 && w[1] == 0 && w[2] == 0) return model.impact_sigma_mm * Eigen::Matrix2d::Identity();
+  Eigen::Matrix2d m;
+  m << w[0], 0, w[1], w[2];
+  return m.inverse();
 }
 
 // Horizontal offset per unit height (body frame, level receiver) towards the emitter.
@@ -66,7 +96,7 @@ Fix Refine(const ReceiverModel& model, const EmitterObservation* obs, int n, dou
   solver.options.gradient_tolerance = 1e-16;
   solver.options.parameter_tolerance = 1e-12;
   solver.options.function_tolerance = 1e-14;
-  solver.options.cost_threshold = 1e-24;  // mm^2: well below any real impact noise
+  solver.options.cost_threshold = 1e-18;  // whitened: (1e-9 of an impact's sigma)^2
   solver.Solve(cost, &x);
 
   Eigen::Matrix<double, R, 1> r(2 * n);
@@ -80,7 +110,11 @@ Fix Refine(const ReceiverModel& model, const EmitterObservation* obs, int n, dou
   fix.free_parameters = P;
   fix.pose = functor.PoseFrom(x.data());
   fix.pose.yaw_rad = std::remainder(fix.pose.yaw_rad, 2.0 * kPi);  // (-pi, pi]
-  fix.residual_um = 1000.0 * std::sqrt(r.squaredNorm() / (2.0 * n));
+  Eigen::Matrix<double, R, 1> raw(2 * n);
+  functor.Unwhitened(x.data(), raw.data());
+  fix.residual_um = 1000.0 * std::sqrt(raw.squaredNorm() / (2.0 * n));
+  fix.chi2 = r.squaredNorm();
+  fix.dof = 2 * n - P;
   const Eigen::Matrix<double, P, P> jtj = jacobian.transpose() * jacobian;
   // Observability on the column-scaled Jacobian: millimetres and radians
   // differ by the lever arm (~1e6 in J^T J for emitters 3 m away), which
@@ -95,8 +129,20 @@ Fix Refine(const ReceiverModel& model, const EmitterObservation* obs, int n, dou
   if (!(eig.eigenvalues()(0) > 1e-12 * eig.eigenvalues()(P - 1))) {
     return Failure("geometry is degenerate (pose not observable from these emitters)", n);
   }
-  const double s2 = model.impact_sigma_mm * model.impact_sigma_mm;
-  StoreCovariance<P>(s2 * jtj.inverse(), &fix);
+  const Eigen::Matrix<double, P, P> cov = jtj.inverse();
+  StoreCovariance<P>(cov, &fix);
+  // HDOP: the same Jacobian with each impact's noise 1 mm across its ray at
+  // the emitter (f / distance on the PSD): rows (distance / f) W^-1 J_w.
+  Eigen::Matrix<double, R, P> geometric(2 * n, P);
+  for (int i = 0; i < n; ++i) {
+    const double* e = obs[i].emitter_mm;
+    const double distance =
+        std::sqrt(std::pow(e[0] - fix.pose.x_mm, 2) + std::pow(e[1] - fix.pose.y_mm, 2) + std::pow(e[2] - fix.pose.z_mm, 2));
+    geometric.template middleRows<2>(2 * i) =
+        (distance / model.intrinsics.f_mm) * Unwhitening(model, obs[i]) * jacobian.template middleRows<2>(2 * i);
+  }
+  const Eigen::Matrix<double, P, P> geometric_cov = (geometric.transpose() * geometric).inverse();
+  fix.hdop = std::sqrt(geometric_cov(0, 0) + geometric_cov(1, 1));
   return fix;
 }
 

@@ -3,9 +3,11 @@
 #include <cmath>
 #include <cstdio>
 #include <set>
+#include <utility>
 
 #include "vlp/common/number_format.h"
 #include "vlp/geometry/angle_units.h"
+#include "vlp/locate/impact_noise.h"
 
 namespace vlp::locate {
 namespace {
@@ -27,9 +29,20 @@ std::vector<WindowFix> LocateWindows(const calib::Calibration& calibration,
   std::set<std::string> unknown, beyond;
   std::vector<WindowFix> fixes;
   fixes.reserve(windows.size());
+  uint32_t n_eff_samples = 0;
+  double n_eff = 0;
   for (const auto& w : windows) {
+    if (w.window_samples != n_eff_samples) {
+      n_eff_samples = w.window_samples;
+      n_eff = EffectiveSamples(w.window_samples, options.window_taper_permille);
+    }
     std::vector<EmitterObservation> obs;
-    std::vector<uint16_t> off_psd;
+    std::vector<std::string> ids;
+    std::vector<uint16_t> used;
+    WindowFix fix;
+    fix.window = w.window;
+    fix.t_s = static_cast<double>(w.t_ns) / 1e9;
+    std::string off_detail;
     for (const auto& row : w.rows) {
       if (row.flags != 0) continue;
       const std::string id = std::to_string(row.emitter);  // calib.toml names emitters by their id's text
@@ -42,16 +55,35 @@ std::vector<WindowFix> LocateWindows(const calib::Calibration& calibration,
       // reader of the CSV text (strtod) gets it.
       const double x_mm = row.x_nm / 1e6, y_mm = row.y_nm / 1e6;
       if (std::abs(x_mm) > options.psd_length_x_mm / 2 || std::abs(y_mm) > options.psd_length_y_mm / 2) {
-        off_psd.push_back(row.emitter);
+        fix.off_psd.push_back(row.emitter);
+        char text[96];
+        std::snprintf(text, sizeof text, "emitter %s off the PSD (x %.3f mm y %.3f mm)", id.c_str(), x_mm, y_mm);
+        off_detail += (off_detail.empty() ? "" : "; ") + std::string(text);
         continue;
       }
       if (!(geometry::IncidenceAngle(model.intrinsics, x_mm, y_mm) <= options.max_incidence_rad)) {
         beyond.insert(id);
         continue;
       }
-      obs.push_back({{e->xyz_mm[0], e->xyz_mm[1], e->xyz_mm[2]}, x_mm, y_mm, 0, 0});
+      EmitterObservation o{{e->xyz_mm[0], e->xyz_mm[1], e->xyz_mm[2]}, x_mm, y_mm, 0, 0};
+      Eigen::Matrix2d c;
+      if (RowImpactCovariance(row, options.psd_length_x_mm, options.psd_length_y_mm, n_eff, &c)) {
+        o.covariance_mm2[0] = c(0, 0);
+        o.covariance_mm2[1] = c(0, 1);
+        o.covariance_mm2[2] = c(1, 1);
+      }
+      obs.push_back(o);
+      ids.push_back(id);
+      used.push_back(row.emitter);
     }
-    fixes.push_back({w.window, static_cast<double>(w.t_ns) / 1e9, Locate(model, obs, options), off_psd});
+    CheckedFix checked = LocateChecked(model, obs, ids, options);
+    fix.fix = std::move(checked.fix);
+    fix.verdict = checked.verdict;
+    for (size_t i : checked.excluded) fix.excluded.push_back(used[i]);
+    if (fix.verdict == Verdict::kOk && !fix.off_psd.empty()) fix.verdict = Verdict::kExcluded;
+    fix.detail = off_detail;
+    if (!checked.detail.empty()) fix.detail += (fix.detail.empty() ? "" : "; ") + checked.detail;
+    fixes.push_back(std::move(fix));
   }
   for (const auto& id : unknown) notes->push_back("emitter '" + id + "' is not in the calibration; its rows are ignored");
   for (const auto& id : beyond) {
@@ -63,36 +95,83 @@ std::vector<WindowFix> LocateWindows(const calib::Calibration& calibration,
 }
 
 std::string FixStatus(const WindowFix& f) {
-  std::string excluded;
-  for (const uint16_t id : f.off_psd) excluded += (excluded.empty() ? "excluded:" : "+") + std::to_string(id);
-  if (f.fix.ok) return excluded.empty() ? "ok" : excluded;
-  return excluded.empty() ? f.fix.error : f.fix.error + " (" + excluded + " off the PSD)";
+  switch (f.verdict) {
+    case Verdict::kOk:
+      return "ok";
+    case Verdict::kExcluded: {
+      std::string excluded;
+      for (const auto* ids : {&f.off_psd, &f.excluded})
+        for (const uint16_t id : *ids) excluded += (excluded.empty() ? "excluded:" : "+") + std::to_string(id);
+      return excluded;
+    }
+    case Verdict::kInconsistent:
+      return "inconsistent";
+    case Verdict::kNoFix:
+      break;
+  }
+  return "no_fix";
 }
+
+std::string WhyNotLocated(const WindowFix& f) {
+  if (f.verdict == Verdict::kNoFix) return f.detail.empty() ? f.fix.error : f.detail;
+  return FixStatus(f) + (f.detail.empty() ? "" : ": " + f.detail);
+}
+
+namespace {
+
+// A pose value, or NaN (an empty field) for a window without a pose.
+template <class F>
+double Pose(const WindowFix& f, F value) {
+  return f.has_pose() ? value(f) : NAN;
+}
+
+}  // namespace
 
 const std::vector<FixColumn>& FixColumns() {
   using F = WindowFix;
   static const std::vector<FixColumn> columns = {
       {"window", "", "%.0f", [](const F& f) { return double(f.window); }, "window number (the impact rows' window)"},
       {"t_s", "s", "%.6f", [](const F& f) { return f.t_s; }, "window start"},
-      {"x_mm", "mm", "%.4f", [](const F& f) { return f.fix.pose.x_mm; }, "lens position x, site frame"},
-      {"y_mm", "mm", "%.4f", [](const F& f) { return f.fix.pose.y_mm; }, "lens position y"},
-      {"z_mm", "mm", "%.4f", [](const F& f) { return f.fix.pose.z_mm; }, "lens position z (given or computed height)"},
-      {"yaw_deg", "deg", "%.5f", [](const F& f) { return f.fix.pose.yaw_rad * kDegreesPerRadian; }, "yaw"},
-      {"roll_deg", "deg", "%.5f", [](const F& f) { return f.fix.pose.roll_rad * kDegreesPerRadian; },
+      {"x_mm", "mm", "%.4f", [](const F& f) { return Pose(f, [](const F& g) { return g.fix.pose.x_mm; }); },
+       "lens position x, site frame"},
+      {"y_mm", "mm", "%.4f", [](const F& f) { return Pose(f, [](const F& g) { return g.fix.pose.y_mm; }); },
+       "lens position y"},
+      {"z_mm", "mm", "%.4f", [](const F& f) { return Pose(f, [](const F& g) { return g.fix.pose.z_mm; }); },
+       "lens position z (given or computed height)"},
+      {"yaw_deg", "deg", "%.5f",
+       [](const F& f) { return Pose(f, [](const F& g) { return g.fix.pose.yaw_rad * kDegreesPerRadian; }); }, "yaw"},
+      {"roll_deg", "deg", "%.5f",
+       [](const F& f) { return Pose(f, [](const F& g) { return g.fix.pose.roll_rad * kDegreesPerRadian; }); },
        "roll (0 unless a full pose was solved)"},
-      {"pitch_deg", "deg", "%.5f", [](const F& f) { return f.fix.pose.pitch_rad * kDegreesPerRadian; },
+      {"pitch_deg", "deg", "%.5f",
+       [](const F& f) { return Pose(f, [](const F& g) { return g.fix.pose.pitch_rad * kDegreesPerRadian; }); },
        "pitch (0 unless a full pose was solved)"},
       {"emitters_used", "", "%.0f", [](const F& f) { return double(f.fix.emitters_used); },
-       "impact points used (unflagged, calibrated, within the threshold angle, on the PSD)"},
-      {"residual_um", "um", "%.4f", [](const F& f) { return f.fix.ok ? f.fix.residual_um : NAN; },
-       "RMS reprojection residual; nan without a fix"},
-      {"sigma_x_mm", "mm", "%.4f", [](const F& f) { return std::sqrt(f.fix.covariance(0, 0)); }, "1-sigma of x"},
-      {"sigma_y_mm", "mm", "%.4f", [](const F& f) { return std::sqrt(f.fix.covariance(1, 1)); }, "1-sigma of y"},
-      {"sigma_z_mm", "mm", "%.4f", [](const F& f) { return std::sqrt(f.fix.covariance(2, 2)); },
+       "impact points used (unflagged, calibrated, within the threshold angle, on the PSD, not excluded)"},
+      {"residual_um", "um", "%.4f", [](const F& f) { return Pose(f, [](const F& g) { return g.fix.residual_um; }); },
+       "RMS reprojection residual (undistorted plane)"},
+      {"sigma_x_mm", "mm", "%.4f",
+       [](const F& f) { return Pose(f, [](const F& g) { return std::sqrt(g.fix.covariance(0, 0)); }); },
+       "1-sigma of x, from each impact's noise"},
+      {"sigma_y_mm", "mm", "%.4f",
+       [](const F& f) { return Pose(f, [](const F& g) { return std::sqrt(g.fix.covariance(1, 1)); }); },
+       "1-sigma of y"},
+      {"sigma_z_mm", "mm", "%.4f",
+       [](const F& f) { return Pose(f, [](const F& g) { return std::sqrt(g.fix.covariance(2, 2)); }); },
        "1-sigma of z (0 if held fixed)"},
-      {"sigma_yaw_deg", "deg", "%.5f", [](const F& f) { return std::sqrt(f.fix.covariance(3, 3)) * kDegreesPerRadian; },
+      {"sigma_yaw_deg", "deg", "%.5f",
+       [](const F& f) {
+         return Pose(f, [](const F& g) { return std::sqrt(g.fix.covariance(3, 3)) * kDegreesPerRadian; });
+       },
        "1-sigma of yaw (0 if held fixed)"},
-      {"status", "", nullptr, nullptr, "ok; excluded:ID[+ID] (fix without those emitters: impact off the PSD); or why there is no fix (commas written as ';')"},
+      {"status", "", nullptr, nullptr,
+       "ok; excluded:ID[+ID] (the fix without those emitters: impact off the PSD, or removed by the chi2 test); "
+       "inconsistent (the chi2 test fails and no single emitter explains it); no_fix",
+       [](const F& f) { return FixStatus(f); }},
+      {"quality", "", "%.0f", [](const F& f) { return double(f.located() ? f.fix.quality : 0); },
+       "0..100: round(100 C G) from the chi2 p-value and the HDOP (docs/geometry.md); 0 unless ok or excluded"},
+      {"detail", "", nullptr, nullptr, "why, when the status is not a plain ok (commas written as ';')",
+       [](const F& f) { return f.detail; }},
   };
   return columns;
 }
@@ -109,10 +188,12 @@ std::string FixCsvLine(const WindowFix& f) {
   for (const FixColumn& c : FixColumns()) {
     if (!line.empty()) line += ',';
     if (c.printf_format == nullptr) {
-      for (char ch : FixStatus(f)) line += ch == ',' ? ';' : ch;
+      for (char ch : c.text(f)) line += ch == ',' || ch == '\n' ? ';' : ch;
       continue;
     }
-    std::snprintf(field, sizeof field, c.printf_format, c.value(f));
+    const double v = c.value(f);
+    if (std::isnan(v)) continue;  // no value: an empty field, never "nan"
+    std::snprintf(field, sizeof field, c.printf_format, v);
     line += WithoutNegativeZeros(field);
   }
   return line + "\n";

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -75,6 +76,63 @@ TEST_P(LiveEqualsReplayLocate, SameFixesBitForBit) {
 }
 
 INSTANTIATE_TEST_SUITE_P(FixedPointMethods, LiveEqualsReplayLocate, ::testing::Values("iq", "goertzel"));
+
+// Every status (issue 11 item 7): `vlp live` prints the lines `vlp decode |
+// vlp locate` prints, counts each status in its summary, and fails (exit 2,
+// the same reason) exactly when locate does: no window ok or excluded.
+TEST(LiveEqualsLocate, StatusesAndExitCodesAreLocates) {
+  const calib::Calibration site = test_support::Site(3);
+  const std::string dir = test_support::TempPath("statuses_");
+  const std::string calib = dir + "calib.toml";
+  calib::WriteCalibration(calib, site);
+  std::vector<protocol::WindowReport> windows = test_support::Windows(site, 5);
+  windows[2].emitter[1].x_nm += 1000000;  // emitter 4 1 mm off: excluded:4
+  windows[3].emitter[1].x_nm += 1000000;  // two of three off: inconsistent
+  windows[3].emitter[2].y_nm -= 700000;
+  windows[4].emitter[1].flags = windows[4].emitter[2].flags = 2;  // one emitter left, no yaw: no_fix
+  const std::string vlp = VLP_EXE;
+  const auto run = [&](const std::vector<protocol::WindowReport>& w, const std::string& name, std::string* live,
+                       std::string* located, std::string* live_err, std::string* locate_err, int* live_rc,
+                       int* locate_rc) {
+    const std::string uart = test_support::WriteTemp(name + ".bin", test_support::UartStream(test_support::Config(3), w));
+    std::string err;
+    ASSERT_EQ(RunShell(vlp + " decode " + uart + " --out " + dir + name + "_decoded.csv", &err), 0) << err;
+    std::remove((dir + name + "_live.csv").c_str());
+    *live_rc = RunShell(vlp + " live --uart-file " + uart + " --calib " + calib + " --level --out " + dir + name +
+                            "_live.csv",
+                        live_err);
+    *locate_rc = RunShell(vlp + " locate " + dir + name + "_decoded.csv --calib " + calib + " --level --out " + dir +
+                              name + "_located.csv",
+                          locate_err);
+    *live = test_support::StripCaptureStamp(Read(dir + name + "_live.csv"));
+    *located = Read(dir + name + "_located.csv");
+  };
+  std::string live, located, live_err, locate_err;
+  int live_rc = -1, locate_rc = -1;
+  run(windows, "mixed", &live, &located, &live_err, &locate_err, &live_rc, &locate_rc);
+  EXPECT_EQ(live_rc, 0) << live_err;
+  EXPECT_EQ(locate_rc, 0) << locate_err;
+  EXPECT_EQ(live, located);
+  for (const char* status : {",ok,", ",excluded:4,", ",inconsistent,", ",no_fix,"})
+    EXPECT_NE(located.find(status), std::string::npos) << status << "\n" << located;
+  EXPECT_EQ(located.find("nan"), std::string::npos) << located;
+  EXPECT_NE(live_err.find("5 windows (3 located, 2 without a fix), statuses: 2 ok, 1 excluded, 1 inconsistent, "
+                          "1 no_fix;"),
+            std::string::npos)
+      << live_err;
+  EXPECT_NE(locate_err.find("2 of 5 windows without a fix"), std::string::npos) << locate_err;
+  // No window located (inconsistent or no_fix only): both exit 2 naming the first window's reason.
+  const std::vector<protocol::WindowReport> bad = {windows[3], windows[4]};
+  run(bad, "bad", &live, &located, &live_err, &locate_err, &live_rc, &locate_rc);
+  EXPECT_EQ(live_rc, 2) << live_err;
+  EXPECT_EQ(locate_rc, 2) << locate_err;
+  const std::string reason = "no window could be located (window 3: inconsistent: chi2 ";
+  EXPECT_NE(live_err.find(reason), std::string::npos) << live_err;
+  EXPECT_NE(locate_err.find(reason), std::string::npos) << locate_err;
+  EXPECT_EQ(live_err.substr(live_err.find(reason)), locate_err.substr(locate_err.find(reason)));
+  EXPECT_EQ(located, "");  // locate writes nothing; live keeps the lines it streamed
+  EXPECT_EQ(std::count(live.begin(), live.end(), '\n'), 3) << live;
+}
 
 }  // namespace
 }  // namespace vlp::live

@@ -43,8 +43,10 @@ struct LiveOptions {
 struct LiveStats {
   decode::DecodeStats frames;      // configs, windows, rejected (by reason), sequence gaps
   size_t malformed_input = 0;      // input that was not a frame (bad candump lines); also in frames.rejected
-  size_t fixes = 0;                // windows located (status ok)
-  size_t no_fix = 0;               // windows written without a fix
+  size_t fixes = 0;                // windows located (status ok or excluded:ID, as `vlp locate` counts them)
+  size_t no_fix = 0;               // windows written without a located fix (inconsistent or no_fix)
+  // Each status of the fixes CSV (docs/fixes-csv.md): ok + excluded = fixes, inconsistent + no_fix_status = no_fix.
+  size_t ok = 0, excluded = 0, inconsistent = 0, no_fix_status = 0;
   size_t bad_windows = 0;          // windows naming an emitter the stream config does not list, or one twice
   size_t repeated_windows = 0;     // window numbers already located (since the last sequence restart), skipped
   size_t overrun_windows = 0;      // windows with samples lost to ring overruns
@@ -53,7 +55,7 @@ struct LiveStats {
   uint32_t dropped_frames = 0;     // frames the firmware could not send (its counter, latest)
   size_t skipped_bytes = 0;        // bytes of a cut first packet (joined_mid_stream)
   uint64_t host_lost_frames = 0;   // frames the host dropped unread (socket receive queue full)
-  std::string first_no_fix;        // "window N: why" of the first window without a fix
+  std::string first_no_fix;        // "window N: why" of the first window not located (locate::WhyNotLocated)
 };
 
 class LivePipeline {

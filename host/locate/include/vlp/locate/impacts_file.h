@@ -15,9 +15,13 @@ struct ImpactWindow {
   uint32_t window;
   uint64_t t_ns;                      // window start
   std::vector<rows::ImpactRow> rows;  // all rows of the window, valid or not
+  // Samples per window (the receiver's window_samples), for the impact-noise
+  // model; 0: not known (the rows carry no first_sample).
+  uint32_t window_samples = 0;
 };
 
-// Groups rows by window number, in order of first appearance.
+// Groups rows by window number, in order of first appearance; window_samples
+// from the first row with window > 0 whose first_sample is a multiple of it.
 std::vector<ImpactWindow> GroupByWindow(const std::vector<rows::ImpactRow>& rows);
 
 // Index of the first row whose (window, emitter) an earlier row already has,

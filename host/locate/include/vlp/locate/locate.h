@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 
 #include <cmath>
-
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -34,6 +34,10 @@ struct LocateOptions {
   // The PSD's active area (calib.toml / --psd-length-mm): an impact point
   // with |x| > L_x/2 or |y| > L_y/2 is not on it and is not used.
   double psd_length_x_mm = INFINITY, psd_length_y_mm = INFINITY;
+  // The window taper of the receiver the rows came from (receiver.toml
+  // window_taper, permille; its default 0.1): N_eff of the impact-noise model
+  // (impact_noise.h). Neither the rows nor the frames carry it.
+  uint16_t window_taper_permille = 100;
 };
 
 struct Fix {
@@ -42,10 +46,18 @@ struct Fix {
   geometry::Pose<double> pose{0, 0, 0, 0, 0, 0};
   int emitters_used = 0;
   int free_parameters = 0;
-  double residual_um = 0.0;    // RMS reprojection residual
+  double residual_um = 0.0;    // RMS reprojection residual (undistorted plane, not whitened)
   // Covariance of (x, y, z, yaw, roll, pitch) in mm and rad, zero rows for
-  // parameters that were held fixed; sigma from ReceiverModel::impact_sigma_mm.
+  // parameters that were held fixed: (J^T J)^-1 of the residuals whitened by
+  // each impact's noise (EmitterObservation::covariance_mm2).
   Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Zero();
+  double chi2 = 0.0;           // sum of the whitened residuals' squares
+  int dof = 0;                 // 2 * emitters_used - free_parameters
+  // Horizontal dilution of precision: sqrt(C_xx + C_yy) of this fix's
+  // geometry with each impact's noise replaced by 1 mm across its ray at the
+  // emitter's distance (f / distance mm on the PSD); sqrt(2) for one emitter
+  // overhead (docs/geometry.md "Integrity").
+  double hdop = 0.0;
   // 0..100, how far the fix can be trusted (docs/fixes-csv.md); 0 without a fix.
   int quality = 0;
 };

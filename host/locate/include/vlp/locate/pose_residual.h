@@ -5,7 +5,10 @@
 //   3: x, y, yaw         (z known; 2-emitter fix, height known)
 //   4: x, y, z, yaw      (2-emitter fix, height computed)
 //   6: x, y, z, yaw, roll, pitch (>= 3 emitters, full pose)
-// Residuals are in PSD mm, in the undistorted plane (paper eq. 6).
+// Residuals are differences in the undistorted plane (paper eq. 6), whitened
+// per impact by its noise (impact_noise.h): r = W (x''_model - x''_measured)
+// with W^T W the inverse of the impact's covariance in that plane, so that
+// the sum of squares is the fix's chi^2.
 #pragma once
 
 #include <Eigen/Core>
@@ -20,6 +23,12 @@ struct EmitterObservation {
   double emitter_mm[3];   // calibrated emitter position (world)
   double x_mm, y_mm;      // measured impact point (PSD frame, distorted)
   double xu_mm, yu_mm;    // the same, distortion corrected (filled by the solver)
+  // Covariance of the measured (x, y), mm^2: xx, xy, yy (impact_noise.h).
+  // All 0: not known, ReceiverModel::impact_sigma_mm on each axis instead.
+  double covariance_mm2[3] = {0, 0, 0};
+  // Whitening in the undistorted plane, lower triangular: w00, w10, w11
+  // (filled by the solver; all 0: 1 / impact_sigma_mm on each axis).
+  double whiten[3] = {0, 0, 0};
 };
 
 struct ReceiverModel {
@@ -57,8 +66,24 @@ class PoseResidual {
     return pose;
   }
 
+  // The whitened residuals (what the solver minimises).
   template <class T>
   bool operator()(const T* parameters, T* residuals) const {
+    if (!Unwhitened(parameters, residuals)) return false;
+    const double isotropic = 1.0 / model_.impact_sigma_mm;
+    for (int i = 0; i < count_; ++i) {
+      const double* w = observations_[i].whiten;
+      const bool known = w[0] != 0 || w[1] != 0 || w[2] != 0;
+      const T dx = residuals[2 * i], dy = residuals[2 * i + 1];
+      residuals[2 * i] = known ? T(w[0]) * dx : T(isotropic) * dx;
+      residuals[2 * i + 1] = known ? T(w[1]) * dx + T(w[2]) * dy : T(isotropic) * dy;
+    }
+    return true;
+  }
+
+  // Model minus measurement in the undistorted plane, mm.
+  template <class T>
+  bool Unwhitened(const T* parameters, T* residuals) const {
     const geometry::Pose<T> pose = PoseFrom(parameters);
     const geometry::ReceiverIntrinsics<T> in{T(model_.intrinsics.f_mm), T(model_.intrinsics.cx_mm),
                                              T(model_.intrinsics.cy_mm), T(model_.intrinsics.k1),
