@@ -9,6 +9,6 @@ target_include_directories(locate_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/host
 # `vlp locate` end to end: its refusals and flags through the executable.
 if(TARGET vlp_locate_command AND TARGET vlp)
   vlp_add_gtest(locate_cli_tests SOURCES cli_test.cpp impact_noise_chain_test.cpp LIBS vlp_locate)
-  target_compile_definitions(locate_cli_tests PRIVATE VLP_EXE="$<TARGET_FILE:vlp>")
+  target_compile_definitions(locate_cli_tests PRIVATE VLP_EXE="$<TARGET_FILE:vlp>" VLP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(locate_cli_tests vlp)
 endif()

@@ -21,42 +21,16 @@ using test_support::RunVlp;
 using test_support::TempPath;
 using test_support::WriteTempFile;
 
-const char* kScenario = R"(sample_rate_hz = 1000000
-window_samples = 2000
-seed = 7
-method = "iq"
-[psd]
-length_x_mm = 9.0
-length_y_mm = 9.0
-bandwidth_hz = 200000
-[lens]
-focal_length_mm = 8.0
-[adc]
-bits = 12
-full_scale_ua = 4.0
-[ambient]
-dc_ua = 0.4
-flicker_depth = 0.1
-[noise]
-snr_dbhz = 80
-[[emitter]]
-id = 1
-position_mm = [-500.0, -500.0, 3000.0]
-frequency_hz = 50000
-[[emitter]]
-id = 2
-position_mm = [500.0, -500.0, 3000.0]
-frequency_hz = 70000
-[[emitter]]
-id = 3
-position_mm = [900.0, 800.0, 3000.0]
-frequency_hz = 90000
-power_w = 0.5
-[[pose]]
-position_mm = [150.0, -100.0, 0.0]
-yaw_deg = 20
-windows = 200
-)";
+// scenarios/default.toml (4 emitters at 3 m, 80 dBHz, ambient flicker) at
+// one pose held 200 windows of 2000 samples.
+std::string Scenario() {
+  std::string s = test_support::ReadFile(VLP_SOURCE_DIR "/scenarios/default.toml");
+  s = s.substr(0, s.find("[[pose]]"));
+  const std::string window = "window_samples = 10000";
+  EXPECT_NE(s.find(window), std::string::npos);
+  s.replace(s.find(window), window.size(), "window_samples = 2000");
+  return s + "[[pose]]\nposition_mm = [150.0, -100.0, 0.0]\nyaw_deg = 20\nwindows = 200\n";
+}
 
 struct Moments {
   double n = 0, sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
@@ -65,7 +39,7 @@ struct Moments {
 
 TEST(ImpactNoiseChain, MeasuredScatterIsTheModelsWithin20Percent) {
   const std::string dir = TempPath("noise_chain_");
-  const std::string scenario = WriteTempFile("noise_chain.toml", kScenario);
+  const std::string scenario = WriteTempFile("noise_chain.toml", Scenario());
   std::string err;
   ASSERT_EQ(RunVlp("simulate " + scenario + " --out-dir " + dir + " --quiet", &err), 0) << err;
   ASSERT_EQ(RunVlp("replay " + dir + "/capture.wav --config " + dir + "/receiver.toml --out " + dir + "/impacts.csv",
@@ -88,7 +62,7 @@ TEST(ImpactNoiseChain, MeasuredScatterIsTheModelsWithin20Percent) {
       m.model_xx += c(0, 0), m.model_yy += c(1, 1), m.model_xy += c(0, 1);
     }
   }
-  ASSERT_EQ(by_emitter.size(), 3u);
+  ASSERT_EQ(by_emitter.size(), 4u);
   for (const auto& [id, m] : by_emitter) {
     const double vx = (m.sxx - m.sx * m.sx / m.n) / (m.n - 1), vy = (m.syy - m.sy * m.sy / m.n) / (m.n - 1);
     const double mx = m.model_xx / m.n, my = m.model_yy / m.n;

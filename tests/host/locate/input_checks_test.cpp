@@ -110,7 +110,8 @@ TEST(LocateInput, ImpactOffThePsdIsExcludedAndSaidInTheStatus) {
   EXPECT_EQ(fixes[0].fix.emitters_used, 2);
   EXPECT_EQ(FixStatus(fixes[0]), "excluded:4");
   EXPECT_NEAR(fixes[0].fix.pose.x_mm, 100, 1e-2);
-  EXPECT_NE(FixCsvLine(fixes[0]).find(",excluded:4\n"), std::string::npos) << FixCsvLine(fixes[0]);
+  EXPECT_NE(FixCsvLine(fixes[0]).find(",excluded:4,"), std::string::npos) << FixCsvLine(fixes[0]);
+  EXPECT_EQ(fixes[0].detail, "emitter 4 off the PSD (x 6.000 mm y 0.100 mm)");
   // Exactly on the edge is on the PSD; y off it counts too.
   fixes = LocateWindows(c, OneWindow(c, 1, 4.5, 0.1), options, &notes);
   EXPECT_TRUE(fixes[0].off_psd.empty());
@@ -124,7 +125,9 @@ TEST(LocateInput, ImpactOffThePsdIsExcludedAndSaidInTheStatus) {
   calib::Calibration one = c;
   one.emitters.resize(1);
   fixes = LocateWindows(one, OneWindow(one, 0, 2147.0, 0), options, &notes);  // near the int32 nm limit
-  EXPECT_EQ(FixStatus(fixes[0]), "no valid emitter in this window (excluded:2 off the PSD)");
+  EXPECT_EQ(FixStatus(fixes[0]), "no_fix");
+  EXPECT_EQ(fixes[0].detail, "emitter 2 off the PSD (x 2147.000 mm y 0.000 mm); no valid emitter in this window");
+  EXPECT_EQ(FixCsvLine(fixes[0]).find("nan"), std::string::npos) << FixCsvLine(fixes[0]);
 }
 
 TEST(LocateInput, PsdLengthMustMatchTheCalibration) {

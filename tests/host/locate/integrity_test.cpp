@@ -209,7 +209,9 @@ TEST(Integrity, NeesAndChiSquaredMatchTheirDistributions) {
     EXPECT_NEAR(nees_mean, p, 0.15 * p) << mode.name;
     EXPECT_GE(fraction, 0.93) << mode.name;
     EXPECT_LE(fraction, 0.97) << mode.name;
-    if (dof > 0) EXPECT_NEAR(chi2_mean, dof, 0.15 * dof) << mode.name;
+    if (dof > 0) {
+      EXPECT_NEAR(chi2_mean, dof, 0.15 * dof) << mode.name;
+    }
     // P_fa 1e-4 per fix: 0.2 expected false alarms in 2000 (a few at most).
     EXPECT_LE(flagged, 3) << mode.name;
     EXPECT_EQ(dof, 2 * mode.emitters - p) << mode.name;
@@ -251,7 +253,8 @@ TEST(Integrity, TwoFaultsOrNoRedundancyLeftAreInconsistent) {
   EXPECT_TRUE(c.fix.ok);  // its pose is kept, flagged
   // Full pose with 4 emitters: the 3 left have dof 0, nothing to test them with.
   const Mode full = Modes()[4];
-  ASSERT_TRUE(DrawFix(m, full, rng, &d, 0.05, 1));
+  ASSERT_TRUE(DrawFix(m, full, rng, &d, 0.5, 1));  // tilt absorbs much of a fault: a large one
+  d.obs[1].y_mm -= 0.5;
   c = LocateChecked(m, d.obs, ids, full.options);
   EXPECT_EQ(c.verdict, Verdict::kInconsistent) << c.detail;
   EXPECT_NE(c.detail.find("too few emitters to exclude one (dof 0 without one)"), std::string::npos) << c.detail;
