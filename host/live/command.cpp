@@ -110,7 +110,7 @@ void RunLiveCommand(const LiveArgs& a) {
   }
   output.Commit();
   // As `vlp locate`: a run where no window could be located fails (exit 2);
-  // its lines, each with the reason in `status`, are kept.
+  // its lines, each with its status and the reason in `detail`, are kept.
   if (pipeline.stats().fixes == 0) {
     throw vlp::Error(source->name(), "no window could be located (" + pipeline.stats().first_no_fix + ")");
   }

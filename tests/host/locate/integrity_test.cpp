@@ -192,7 +192,8 @@ TEST(Integrity, NeesAndChiSquaredMatchTheirDistributions) {
       const CheckedFix c = LocateChecked(m, d.obs, ids, mode.options);
       ASSERT_NE(c.verdict, Verdict::kNoFix) << mode.name << ": " << c.detail;
       flagged += c.verdict != Verdict::kOk;
-      const Fix& f = Locate(m, d.obs, mode.options);  // the all-emitter fix, whatever the verdict
+      // The all-emitter fix, whatever the verdict (the rare flagged ones solved again).
+      const Fix f = c.verdict == Verdict::kOk ? c.fix : Locate(m, d.obs, mode.options);
       p = f.free_parameters;
       dof = f.dof;
       const double nees = Nees(f, d.truth);
