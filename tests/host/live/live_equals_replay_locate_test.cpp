@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -42,6 +43,10 @@ TEST_P(LiveEqualsReplayLocate, SameFixesBitForBit) {
   // The golden capture's emitters 1..3 at the test site's positions.
   calib::Calibration site = test_support::Site(3);
   for (size_t k = 0; k < site.emitters.size(); ++k) site.emitters[k].id = std::to_string(k + 1);
+  // The test site is not the capture's geometry (residuals of millimetres:
+  // with 2 um impacts every window would rightly be inconsistent); this test
+  // is of the bytes, so the impacts' sigma (no PSD size: calib.toml's) is wide.
+  site.impact_sigma_mm = 10.0;
   const std::string calib = dir + "calib.toml";
   calib::WriteCalibration(calib, site);
   std::string toml = Read(kData + "/golden_3emitters.toml");
@@ -87,7 +92,14 @@ TEST(LiveEqualsLocate, StatusesAndExitCodesAreLocates) {
   const std::string calib = dir + "calib.toml";
   calib::WriteCalibration(calib, site);
   std::vector<protocol::WindowReport> windows = test_support::Windows(site, 5);
-  windows[2].emitter[1].x_nm += 1000000;  // emitter 4 1 mm off: excluded:4
+  // Emitter 4 1 mm off towards emitter 2's impact: the pairs left with it
+  // ({2, 4}, {4, 5}) see it (a shift across a pair's baseline is a rotation
+  // to it), {2, 5} passes: excluded:4.
+  protocol::EmitterReport& e2 = windows[2].emitter[0];
+  protocol::EmitterReport& e4 = windows[2].emitter[1];
+  const double dx = e2.x_nm - e4.x_nm, dy = e2.y_nm - e4.y_nm, d = std::hypot(dx, dy);
+  e4.x_nm += static_cast<int32_t>(std::lround(1e6 * dx / d));
+  e4.y_nm += static_cast<int32_t>(std::lround(1e6 * dy / d));
   windows[3].emitter[1].x_nm += 1000000;  // two of three off: inconsistent
   windows[3].emitter[2].y_nm -= 700000;
   windows[4].emitter[1].flags = windows[4].emitter[2].flags = 2;  // one emitter left, no yaw: no_fix
