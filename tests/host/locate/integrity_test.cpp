@@ -86,7 +86,6 @@ bool DrawFix(const ReceiverModel& m, const Mode& mode, std::mt19937_64& rng, Dra
   const double n_eff = EffectiveSamples(10000, 100);
   d->truth = {xy(rng), xy(rng), mode.options.height_mm, mode.options.yaw_known ? 0.4 : yaw(rng), 0, 0};
   if (mode.tilted) d->truth.roll_rad = tilt(rng), d->truth.pitch_rad = tilt(rng);
-  LocateOptions options = mode.options;
   d->obs.clear();
   const auto emitters = Emitters(mode.emitters);
   for (size_t k = 0; k < emitters.size(); ++k) {
