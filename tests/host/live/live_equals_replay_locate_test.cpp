@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -41,6 +43,10 @@ TEST_P(LiveEqualsReplayLocate, SameFixesBitForBit) {
   // The golden capture's emitters 1..3 at the test site's positions.
   calib::Calibration site = test_support::Site(3);
   for (size_t k = 0; k < site.emitters.size(); ++k) site.emitters[k].id = std::to_string(k + 1);
+  // The test site is not the capture's geometry (residuals of millimetres:
+  // with 2 um impacts every window would rightly be inconsistent); this test
+  // is of the bytes, so the impacts' sigma (no PSD size: calib.toml's) is wide.
+  site.impact_sigma_mm = 10.0;
   const std::string calib = dir + "calib.toml";
   calib::WriteCalibration(calib, site);
   std::string toml = Read(kData + "/golden_3emitters.toml");
@@ -60,7 +66,8 @@ TEST_P(LiveEqualsReplayLocate, SameFixesBitForBit) {
             0)
       << err;
   const std::string located = Read(dir + "located.csv");
-  EXPECT_NE(located.find(",ok\n"), std::string::npos) << located;  // a test of fixes, not of failures
+  // A test of fixes, not of failures: some window located.
+  EXPECT_TRUE(located.find(",ok,") != std::string::npos || located.find(",excluded:") != std::string::npos) << located;
   for (const std::string input : {"--uart-file " + dir + "uart.bin", "--candump-file " + dir + "uart.bin.candump"}) {
     ASSERT_EQ(RunShell(vlp + " live " + input + " --calib " + calib + " --level --out " + dir + "live.csv", &err), 0) << err;
     // The same windows: the firmware's DMA moves whole 512-frame blocks, 39
@@ -75,6 +82,70 @@ TEST_P(LiveEqualsReplayLocate, SameFixesBitForBit) {
 }
 
 INSTANTIATE_TEST_SUITE_P(FixedPointMethods, LiveEqualsReplayLocate, ::testing::Values("iq", "goertzel"));
+
+// Every status (issue 11 item 7): `vlp live` prints the lines `vlp decode |
+// vlp locate` prints, counts each status in its summary, and fails (exit 2,
+// the same reason) exactly when locate does: no window ok or excluded.
+TEST(LiveEqualsLocate, StatusesAndExitCodesAreLocates) {
+  const calib::Calibration site = test_support::Site(3);
+  const std::string dir = test_support::TempPath("statuses_");
+  const std::string calib = dir + "calib.toml";
+  calib::WriteCalibration(calib, site);
+  std::vector<protocol::WindowReport> windows = test_support::Windows(site, 5);
+  // Emitter 4 1 mm off towards emitter 2's impact: the pairs left with it
+  // ({2, 4}, {4, 5}) see it (a shift across a pair's baseline is a rotation
+  // to it), {2, 5} passes: excluded:4.
+  protocol::EmitterReport& e2 = windows[2].emitter[0];
+  protocol::EmitterReport& e4 = windows[2].emitter[1];
+  const double dx = e2.x_nm - e4.x_nm, dy = e2.y_nm - e4.y_nm, d = std::hypot(dx, dy);
+  e4.x_nm += static_cast<int32_t>(std::lround(1e6 * dx / d));
+  e4.y_nm += static_cast<int32_t>(std::lround(1e6 * dy / d));
+  windows[3].emitter[1].x_nm += 1000000;  // two of three off: inconsistent
+  windows[3].emitter[2].y_nm -= 700000;
+  windows[4].emitter[1].flags = windows[4].emitter[2].flags = 2;  // one emitter left, no yaw: no_fix
+  const std::string vlp = VLP_EXE;
+  const auto run = [&](const std::vector<protocol::WindowReport>& w, const std::string& name, std::string* live,
+                       std::string* located, std::string* live_err, std::string* locate_err, int* live_rc,
+                       int* locate_rc) {
+    const std::string uart = test_support::WriteTemp(name + ".bin", test_support::UartStream(test_support::Config(3), w));
+    std::string err;
+    ASSERT_EQ(RunShell(vlp + " decode " + uart + " --out " + dir + name + "_decoded.csv", &err), 0) << err;
+    std::remove((dir + name + "_live.csv").c_str());
+    *live_rc = RunShell(vlp + " live --uart-file " + uart + " --calib " + calib + " --level --out " + dir + name +
+                            "_live.csv",
+                        live_err);
+    *locate_rc = RunShell(vlp + " locate " + dir + name + "_decoded.csv --calib " + calib + " --level --out " + dir +
+                              name + "_located.csv",
+                          locate_err);
+    *live = test_support::StripCaptureStamp(Read(dir + name + "_live.csv"));
+    *located = Read(dir + name + "_located.csv");
+  };
+  std::string live, located, live_err, locate_err;
+  int live_rc = -1, locate_rc = -1;
+  run(windows, "mixed", &live, &located, &live_err, &locate_err, &live_rc, &locate_rc);
+  EXPECT_EQ(live_rc, 0) << live_err;
+  EXPECT_EQ(locate_rc, 0) << locate_err;
+  EXPECT_EQ(live, located);
+  for (const char* status : {",ok,", ",excluded:4,", ",inconsistent,", ",no_fix,"})
+    EXPECT_NE(located.find(status), std::string::npos) << status << "\n" << located;
+  EXPECT_EQ(located.find("nan"), std::string::npos) << located;
+  EXPECT_NE(live_err.find("5 windows (3 located, 2 without a fix), statuses: 2 ok, 1 excluded, 1 inconsistent, "
+                          "1 no_fix;"),
+            std::string::npos)
+      << live_err;
+  EXPECT_NE(locate_err.find("2 of 5 windows without a fix"), std::string::npos) << locate_err;
+  // No window located (inconsistent or no_fix only): both exit 2 naming the first window's reason.
+  const std::vector<protocol::WindowReport> bad = {windows[3], windows[4]};
+  run(bad, "bad", &live, &located, &live_err, &locate_err, &live_rc, &locate_rc);
+  EXPECT_EQ(live_rc, 2) << live_err;
+  EXPECT_EQ(locate_rc, 2) << locate_err;
+  const std::string reason = "no window could be located (window 3: inconsistent: chi2 ";
+  EXPECT_NE(live_err.find(reason), std::string::npos) << live_err;
+  EXPECT_NE(locate_err.find(reason), std::string::npos) << locate_err;
+  EXPECT_EQ(live_err.substr(live_err.find(reason)), locate_err.substr(locate_err.find(reason)));
+  EXPECT_EQ(located, "");  // locate writes nothing; live keeps the lines it streamed
+  EXPECT_EQ(std::count(live.begin(), live.end(), '\n'), 3) << live;
+}
 
 }  // namespace
 }  // namespace vlp::live
