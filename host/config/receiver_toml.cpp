@@ -49,6 +49,8 @@ ReceiverToml ReadReceiverToml(const TomlDocument& doc) {
     p.min_snr_cb = static_cast<int16_t>(Nearest(*snr, 100));
   if (const auto amp = top.OptionalNumber("min_amplitude_lsb", 0, 4294967295.0 / 256))
     p.min_amplitude_q8 = static_cast<uint32_t>(Nearest(*amp, 256));
+  if (const auto pfa = top.OptionalNumber("detection_pfa", 1e-15, 1))
+    p.detection_pfa_fe15 = static_cast<uint64_t>(Nearest(*pfa, static_cast<double>(impact::kPfaUnitsPerOne)));
   if (const auto adc = top.OptionalTable("adc")) {
     p.adc_bits = static_cast<uint8_t>(adc->Integer("bits", 2, 16));
     adc->Finish();
@@ -143,6 +145,8 @@ std::string ReceiverTomlText(const ReceiverParams& p) {
   if (p.min_snr_cb != kSnrThresholdOffCb) s << "min_snr_db = " << Decimal(p.min_snr_cb, 2) << '\n';
   if (p.min_amplitude_q8 != 0)
     s << "min_amplitude_lsb = " << Decimal(static_cast<int64_t>(p.min_amplitude_q8 * kQ8InUnitsOf1e8), 8) << '\n';
+  if (p.detection_pfa_fe15 != impact::kDefaultPfaUnits)
+    s << "detection_pfa = " << Decimal(static_cast<int64_t>(p.detection_pfa_fe15), 15) << '\n';
   if (p.adc_bits != 16) s << "[adc]\nbits = " << static_cast<int>(p.adc_bits) << '\n';
   s << "[psd]\n";
   s << "length_x_mm = " << Decimal(p.psd_x_nm, 6) << '\n';

@@ -4,11 +4,12 @@
 //
 //   method=iq|goertzel|fft|bpf|cdma   fs=HZ   window=N   taper=FRACTION
 //   estimator=coherent|magnitude   min_snr_db=DB   min_amplitude_lsb=LSB
+//   detection_pfa=P
 //   adc_bits=B   psd_mm=MM | psd_x_mm=MM psd_y_mm=MM   kasami_bits=B
 //   emitter=ID:FREQ_HZ[:KASAMI_INDEX]   (repeatable, 1..8)
 //
 // Decimals are exact where the unit is decimal (taper 3, FREQ_HZ 3, mm 6,
-// dB 2 places: more is refused); min_amplitude_lsb takes up to 8 decimals and
+// dB 2 places, detection_pfa 15: more is refused); min_amplitude_lsb takes up to 8 decimals and
 // is rounded to the nearest 1/256 LSB (the writer prints it exactly).
 //
 // Freestanding: no heap, no locale, no strtod.
@@ -215,6 +216,10 @@ constexpr WordResult ApplyReceiverWord(const Word& w, ReceiverParams& p, const c
     const uint64_t q8 = (static_cast<uint64_t>(d) * 256 + 50000000) / 100000000;
     if (q8 > 0xFFFFFFFFu) return bad("config: min_amplitude_lsb must be below 2^24");
     p.min_amplitude_q8 = static_cast<uint32_t>(q8);
+  } else if (WordIs(w, "detection_pfa")) {
+    if (!ParseDecimal(v, vn, 15, false, d) || d == 0 || d > static_cast<int64_t>(impact::kPfaUnitsPerOne))
+      return bad("config: detection_pfa must be a probability in 1e-15..1 (a decimal, 15 places)");
+    p.detection_pfa_fe15 = static_cast<uint64_t>(d);
   } else if (WordIs(w, "adc_bits")) {
     if (!ParseUnsigned(v, vn, u) || u < 2 || u > 16) return bad("config: adc_bits must be in 2..16");
     p.adc_bits = static_cast<uint8_t>(u);
@@ -276,6 +281,8 @@ constexpr size_t WriteReceiverWords(const ReceiverParams& p, char* out, size_t c
   if (p.min_snr_cb != kSnrThresholdOffCb) w.Put(" min_snr_db=").PutDecimal(p.min_snr_cb, 2);
   if (p.min_amplitude_q8 != 0)
     w.Put(" min_amplitude_lsb=").PutDecimal(static_cast<int64_t>(p.min_amplitude_q8 * kQ8InUnitsOf1e8), 8);
+  if (p.detection_pfa_fe15 != impact::kDefaultPfaUnits)
+    w.Put(" detection_pfa=").PutDecimal(static_cast<int64_t>(p.detection_pfa_fe15), 15);
   if (p.adc_bits != 16) w.Put(" adc_bits=").PutUnsigned(p.adc_bits);
   w.Put(" psd_x_mm=").PutDecimal(p.psd_x_nm, 6);
   w.Put(" psd_y_mm=").PutDecimal(p.psd_y_nm, 6);

@@ -7,7 +7,8 @@
 //
 // Units: Hz (sample rate), mHz (emitter frequencies: the config frame's
 // unit), nm (PSD lengths), permille (taper), centi-dB (SNR threshold),
-// 1/256 LSB (amplitude threshold: the measurement's Q8).
+// 1/256 LSB (amplitude threshold: the measurement's Q8), 1e-15 (the
+// detection's false-alarm probability).
 //
 // Freestanding (no heap, no exceptions, no libc beyond stddef/stdint).
 #pragma once
@@ -16,6 +17,7 @@
 #include <stdint.h>
 
 #include "vlp/demod/bank_config.h"
+#include "vlp/impact/detection.h"
 #include "vlp/impact/impact_point.h"
 #include "vlp/nco/nco.h"
 #include "vlp/receiver/receiver.h"
@@ -64,6 +66,7 @@ struct ReceiverParams {
   impact::Estimator estimator = impact::Estimator::kCoherent;
   int16_t min_snr_cb = kSnrThresholdOffCb;  // below: kFlagLowSignal
   uint32_t min_amplitude_q8 = 0;            // below: kFlagLowSignal
+  uint64_t detection_pfa_fe15 = impact::kDefaultPfaUnits;  // P_fa in 1e-15; 1e15 = 1: off
   uint8_t adc_bits = 16;                    // rails -2^(bits-1) .. 2^(bits-1)-1
   uint32_t psd_x_nm = 9000000;
   uint32_t psd_y_nm = 9000000;
@@ -99,6 +102,7 @@ constexpr ReceiverConfig ToReceiverConfig(const ReceiverParams& p) {
   r.estimator = p.estimator;
   r.min_amplitude_q8 = p.min_amplitude_q8;
   r.min_snr_cb = p.min_snr_cb;
+  r.detection_multiple_q16 = impact::NoiseMultipleQ16(p.detection_pfa_fe15);
   return r;
 }
 
@@ -110,6 +114,7 @@ enum class ParamsStatus : uint8_t {
   kAdcBits,
   kPsdLength,
   kSnrThreshold,
+  kDetectionPfa,
   kDuplicateId,
   kKasamiBits,
   kKasamiIndex,
@@ -136,6 +141,7 @@ constexpr const char* ParamsStatusText(ParamsStatus s) {
     case ParamsStatus::kAdcBits: return "adc bits outside 2..16";
     case ParamsStatus::kPsdLength: return "PSD length outside (0, 1000] mm";
     case ParamsStatus::kSnrThreshold: return "min SNR outside -99.99..200 dB";
+    case ParamsStatus::kDetectionPfa: return "detection_pfa outside 1e-15..1";
     case ParamsStatus::kDuplicateId: return "two emitters have the same id";
     case ParamsStatus::kKasamiBits: return "kasami_bits is not an even number in 4..12";
     case ParamsStatus::kKasamiIndex: return "kasami_index beyond the small set (2^(kasami_bits/2) codes)";
@@ -188,6 +194,7 @@ constexpr ParamsStatus Validate(const ReceiverParams& p) {
   if (p.psd_x_nm == 0 || p.psd_x_nm > kMaxPsdLengthNm || p.psd_y_nm == 0 || p.psd_y_nm > kMaxPsdLengthNm)
     return ParamsStatus::kPsdLength;
   if (p.min_snr_cb < kSnrThresholdOffCb || p.min_snr_cb > kMaxSnrThresholdCb) return ParamsStatus::kSnrThreshold;
+  if (p.detection_pfa_fe15 == 0 || p.detection_pfa_fe15 > impact::kPfaUnitsPerOne) return ParamsStatus::kDetectionPfa;
   const demod::ConfigStatus bank = demod::Validate(ToReceiverConfig(p).bank);
   if (bank != demod::ConfigStatus::kOk &&
       !(p.method == Method::kCdma && bank == demod::ConfigStatus::kEmittersTooClose))

@@ -58,6 +58,7 @@ class ChunkedWindowBank {
         weights = weights_;
       } else {
         weight_sum_q15_ += uint64_t{len} * WindowTaper::kUnitWeightQ15;
+        weight_sq_sum_q30_ += uint64_t{len} << 30;
       }
       clipped_ += bank().MixSegment(frames, len, weights, chunk_position_);
       chunk_position_ += len;
@@ -115,17 +116,24 @@ class ChunkedWindowBank {
   void FillWeights(uint32_t position, uint32_t len) {
     const uint32_t t = taper_.taper_samples();
     uint64_t sum = 0;
+    uint64_t sum_sq = 0;
     if (taper_table_length_ == t && t > 0) {
       if (position < t) {
-        for (uint32_t u = 0; u < len; ++u) sum += static_cast<uint32_t>(weights_[u] = taper_table_[position + u]);
+        for (uint32_t u = 0; u < len; ++u) weights_[u] = taper_table_[position + u];
       } else {
         const uint32_t mirror = clock_.window_samples() - 1 - position;
-        for (uint32_t u = 0; u < len; ++u) sum += static_cast<uint32_t>(weights_[u] = taper_table_[mirror - u]);
+        for (uint32_t u = 0; u < len; ++u) weights_[u] = taper_table_[mirror - u];
       }
     } else {
-      for (uint32_t u = 0; u < len; ++u) sum += static_cast<uint32_t>(weights_[u] = taper_.WeightQ15(position + u));
+      for (uint32_t u = 0; u < len; ++u) weights_[u] = taper_.WeightQ15(position + u);
+    }
+    for (uint32_t u = 0; u < len; ++u) {
+      const uint32_t w = static_cast<uint32_t>(weights_[u]);
+      sum += w;
+      sum_sq += uint64_t{w} * w;
     }
     weight_sum_q15_ += sum;
+    weight_sq_sum_q30_ += sum_sq;
   }
 
   void CloseOpenChunk() {
@@ -144,6 +152,7 @@ class ChunkedWindowBank {
     r.clipped_samples = clipped_;
     r.reference_scale = bank().reference_scale();
     r.weight_sum_q15 = weight_sum_q15_;
+    r.weight_sq_sum_q30 = weight_sq_sum_q30_;
     r.num_emitters = config_.num_emitters;
     const double amplitude_factor = AmplitudeQ8Factor(r.weight_sum_q15, r.reference_scale);
     for (size_t k = 0; k < config_.num_emitters; ++k) {
@@ -165,6 +174,7 @@ class ChunkedWindowBank {
     for (auto& s : stats_) s = ChannelStats{};
     clipped_ = 0;
     weight_sum_q15_ = 0;
+    weight_sq_sum_q30_ = 0;
     chunk_position_ = 0;
   }
 
@@ -180,6 +190,7 @@ class ChunkedWindowBank {
   uint32_t taper_table_length_ = 0;
   int32_t weights_[kChunk] = {};
   uint64_t weight_sum_q15_ = 0;
+  uint64_t weight_sq_sum_q30_ = 0;  // <= 2^20 * 2^30
   uint32_t clipped_ = 0;
   uint32_t chunk_position_ = 0;  // samples in the open chunk
   uint32_t chunk_start_ = 0;     // its first sample (low 32 bits of the index)

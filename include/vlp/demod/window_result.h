@@ -39,6 +39,7 @@ struct WindowResult {
   uint32_t clipped_samples = 0;    // channel-samples at a rail
   uint32_t reference_scale = 0;    // see ChannelIq
   uint64_t weight_sum_q15 = 0;     // sum of the window weights of the present samples, Q15
+  uint64_t weight_sq_sum_q30 = 0;  // sum of their squares, Q30 (<= 2^50): the noise's gain
   uint8_t num_emitters = 0;
   EmitterIq emitter[kMaxEmitters];
   ChannelStats stats[kChannels];

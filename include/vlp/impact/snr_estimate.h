@@ -44,6 +44,8 @@ inline double TonePower(const demod::EmitterIq& e, double inv_norm) {
 
 struct WindowNoise {
   double noise = 0;                          // LSB^2, summed over channels
+  double residual = 0;                       // the variance minus the tones, before any floor
+  double tones = 0;                          // the tones' power, summed over the emitters
   double inv_noise = 0;                      // 1 / noise
   double tone[demod::kMaxEmitters] = {};     // each emitter's tone power
   bool valid = false;                        // fewer than 2 samples: no estimate
@@ -68,7 +70,9 @@ inline WindowNoise EstimateWindowNoise(const demod::WindowResult& r) {
   // The noise left after the tones are removed; floor at the ADC's own
   // quantisation noise (1/12 LSB^2 per channel) so that a clean simulated
   // tone gives a finite number.
-  w.noise = variance - tones;
+  w.residual = variance - tones;
+  w.tones = tones;
+  w.noise = w.residual;
   const double quantisation = kChannels / 12.0;
   if (w.noise < quantisation) w.noise = quantisation;
   w.inv_noise = 1.0 / w.noise;

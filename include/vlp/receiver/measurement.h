@@ -16,6 +16,7 @@ enum MeasurementFlag : uint16_t {
   kFlagOverrun = 1u << 2,    // samples of the window were lost to a DMA overrun
   kFlagInvalid = 1u << 3,    // no impact point (currents sum to <= 0)
   kFlagOffPsd = 1u << 4,     // impact point outside the active area: |x| > Lx/2 or |y| > Ly/2
+  kFlagNotDetected = 1u << 5,  // amplitude below the window's detection threshold (P_fa, impact/detection.h)
 };
 
 struct EmitterMeasurement {

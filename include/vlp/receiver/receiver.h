@@ -10,6 +10,7 @@
 #include "vlp/demod/bank_config.h"
 #include "vlp/demod/window_result.h"
 #include "vlp/fixed/fixed_math.h"
+#include "vlp/impact/detection.h"
 #include "vlp/impact/impact_point.h"
 #include "vlp/impact/snr_estimate.h"
 #include "vlp/receiver/measurement.h"
@@ -24,6 +25,8 @@ struct ReceiverConfig {
   impact::Estimator estimator = impact::Estimator::kCoherent;
   uint32_t min_amplitude_q8 = 0;       // below: kFlagLowSignal
   int16_t min_snr_cb = -9999;          // below: kFlagLowSignal
+  // -2 ln P_fa, Q16 (impact/detection.h); below the threshold: kFlagNotDetected; 0: off.
+  uint32_t detection_multiple_q16 = impact::NoiseMultipleQ16(impact::kDefaultPfaUnits);
 };
 
 // Turns one bank window into a measurement.
@@ -42,6 +45,7 @@ inline Measurement MakeMeasurement(const demod::WindowResult& r, const ReceiverC
   if (r.missing_samples > 0) window_flags |= kFlagOverrun;
   const impact::WindowNoise noise = impact::EstimateWindowNoise(r);
   const double amplitude_factor = demod::AmplitudeQ8Factor(r.weight_sum_q15, r.reference_scale);
+  const uint32_t detection_q8 = impact::DetectionThresholdQ8(r, noise, cfg.detection_multiple_q16);
   for (size_t k = 0; k < r.num_emitters; ++k) {
     const demod::EmitterIq& e = r.emitter[k];
     EmitterMeasurement& out = m.emitter[k];
@@ -63,6 +67,7 @@ inline Measurement MakeMeasurement(const demod::WindowResult& r, const ReceiverC
     if (p.off_psd) flags |= kFlagOffPsd;
     if (out.amplitude_q8 < cfg.min_amplitude_q8 || out.snr_cb < cfg.min_snr_cb)
       flags |= kFlagLowSignal;
+    if (out.amplitude_q8 < detection_q8) flags |= kFlagNotDetected;
     out.flags = flags;
   }
   return m;

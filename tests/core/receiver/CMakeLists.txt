@@ -5,3 +5,6 @@ vlp_add_gtest(core_receiver_tests SOURCES receiver_test.cpp LIBS vlp_core)
 add_test(NAME core_flags_doc_check
          COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/flags_doc_check.py
                  ${PROJECT_SOURCE_DIR})
+
+# Detection at a stated false-alarm rate (white noise through the receiver).
+vlp_add_gtest(core_detection_tests SOURCES detection_test.cpp LIBS vlp_core)

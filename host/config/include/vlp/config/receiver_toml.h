@@ -5,6 +5,7 @@
 //   sample_rate_hz  whole Hz, else refused        frequency_hz  whole mHz, else refused
 //   window_taper    nearest permille               length_*_mm   nearest nm
 //   min_snr_db      nearest centi-dB               min_amplitude_lsb  nearest 1/256 LSB
+//   detection_pfa   nearest 1e-15
 // (nearest: halves away from zero). The writer prints every value exactly
 // (decimal of the integer unit), so reading what it wrote gives the same params.
 #pragma once
