@@ -25,8 +25,8 @@ function(vlp_firmware_cases kind runner tools)
     set(case ${VLP_FW_TESTS_DIR}/fw_case.py)
   endif()
   set(names iq_three goertzel_three iq_eight goertzel_eight iq_lab goertzel_lab iq_odd_window iq_clipped
-      goertzel_clipped overrun_iq overrun_goertzel iq_thresholds)
-  set(captures three three eight eight lab lab three three three three three three)
+      goertzel_clipped overrun_iq overrun_goertzel iq_thresholds iq_faults goertzel_faults)
+  set(captures three three eight eight lab lab three three three three three three faults faults)
   set(r "dma_rate_percent=${exact_rate}")
   set(configs "method=iq ${r} ${vlp_fw_three_cfg}" "method=goertzel ${r} ${vlp_fw_three_cfg}" "method=iq ${r} ${vlp_fw_eight_cfg}"
       "method=goertzel ${r} ${vlp_fw_eight_cfg}" "method=iq ${r} ${vlp_fw_lab_cfg}" "method=goertzel ${r} ${vlp_fw_lab_cfg}"
@@ -34,8 +34,9 @@ function(vlp_firmware_cases kind runner tools)
       "method=iq ${r} ${vlp_fw_clip_cfg}" "method=goertzel ${r} ${vlp_fw_clip_cfg}"
       "method=iq dma_rate_percent=${overrun_rate} ${vlp_fw_three_cfg}"
       "method=goertzel dma_rate_percent=${overrun_rate} ${vlp_fw_three_cfg}"
-      "method=iq ${r} ${vlp_fw_threshold_cfg}")
-  set(expects same same same same same same same same same overrun overrun same)
+      "method=iq ${r} ${vlp_fw_threshold_cfg}"
+      "method=iq ${r} ${vlp_fw_faults_cfg}" "method=goertzel ${r} ${vlp_fw_faults_cfg}")
+  set(expects same same same same same same same same same overrun overrun same same same)
   if(kind STREQUAL "host")
     list(APPEND names dropped_frames_and_can_classic dropped_frames_and_can_fd)
     list(APPEND captures three eight)
@@ -56,6 +57,8 @@ function(vlp_firmware_cases kind runner tools)
       set(extra --clip-bits 9)
     elseif(name MATCHES "thresholds")
       set(extra --low-signal-mixed)
+    elseif(name MATCHES "faults")
+      set(extra ${vlp_fw_faults_flagged})
     endif()
     if(kind STREQUAL "host")
       # The host board has CAN: every case also writes a candump log (iq

@@ -85,6 +85,24 @@ def check_clipped(capture, bits, n, fw):
     print("PASS: clipped_samples of %d windows equal a direct count (%d in all)" % (len(by_window), total))
 
 
+def check_flagged(specs, fw):
+    """Each named emitter's every row carries its fault flag; the others carry no fault flag."""
+    masks = {int(e): int(m) for e, m in (s.split(":") for s in specs)}
+    counts = {e: 0 for e in masks}
+    for r in fw:
+        e, flags = int(r["emitter"]), int(r["flags"])
+        if e in masks:
+            if not flags & masks[e]:
+                sys.exit("FAIL: window %s emitter %d flags %d lack %d" % (r["window"], e, flags, masks[e]))
+            counts[e] += 1
+        elif flags & (16 | 32):
+            sys.exit("FAIL: window %s emitter %d (present, on the PSD) has flags %d" % (r["window"], e, flags))
+    if any(n == 0 for n in counts.values()):
+        sys.exit("FAIL: no rows of emitters %s" % [e for e, n in counts.items() if n == 0])
+    print("PASS: every row of emitters %s flagged %s, no fault flag on the others"
+          % (sorted(masks), [masks[e] for e in sorted(masks)]))
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("--tools", required=True)
@@ -99,6 +117,9 @@ def main():
                    "capture's channel-samples at or beyond the rails of this ADC width (and that some are)")
     p.add_argument("--low-signal-mixed", action="store_true", help="check that some rows, not all, carry the "
                    "low_signal flag (2): the thresholds of the config words are applied and can fail the case")
+    p.add_argument("--flagged", action="append", default=[], metavar="EMITTER:MASK",
+                   help="every row of EMITTER carries a flag of MASK (16 off_psd, 32 not_detected), and no row of "
+                   "an emitter not named carries 16 or 32 (repeatable)")
     p.add_argument("--candump", action="store_true")
     p.add_argument("--dbc", help="firmware/can/vlp.dbc: decode the candump log with it too (cantools, strict)")
     p.add_argument("--dbc-python", help="the python with cantools and python-can (the project's .venv)")
@@ -159,6 +180,8 @@ def main():
             if low == 0 or low == len(fw):
                 sys.exit("FAIL: %d of %d rows flagged low_signal: the thresholds decide nothing" % (low, len(fw)))
             print("PASS: %d of %d rows flagged low_signal, as the reference" % (low, len(fw)))
+        if args.flagged:
+            check_flagged(args.flagged, fw)
         if args.clip_bits:
             window = int(dict(w.split("=", 1) for w in config_words if "=" in w).get("window", "10000"))
             check_clipped(capture, args.clip_bits, window, fw)

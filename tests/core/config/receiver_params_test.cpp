@@ -29,6 +29,8 @@ TEST(ReceiverParams, EveryStatusFromOneChange) {
       {ParamsStatus::kPsdLength, [](ReceiverParams& p) { p.psd_y_nm = 0; }},
       {ParamsStatus::kPsdLength, [](ReceiverParams& p) { p.psd_x_nm = kMaxPsdLengthNm + 1; }},
       {ParamsStatus::kSnrThreshold, [](ReceiverParams& p) { p.min_snr_cb = -10000; }},
+      {ParamsStatus::kDetectionPfa, [](ReceiverParams& p) { p.detection_pfa_fe15 = 0; }},
+      {ParamsStatus::kDetectionPfa, [](ReceiverParams& p) { p.detection_pfa_fe15 = impact::kPfaUnitsPerOne + 1; }},
       {ParamsStatus::kDuplicateId, [](ReceiverParams& p) { p.emitter[1].id = 1; }},
       {ParamsStatus::kKasamiWithoutCdma, [](ReceiverParams& p) { p.kasami_bits = 10; }},
       {ParamsStatus::kKasamiWithoutCdma, [](ReceiverParams& p) { p.emitter[0].kasami_index = 1; }},
@@ -81,6 +83,13 @@ TEST(ReceiverParams, ToReceiverConfigAppliesEverySetting) {
   EXPECT_EQ(r.estimator, impact::Estimator::kMagnitude);
   EXPECT_EQ(r.min_snr_cb, 1250);
   EXPECT_EQ(r.min_amplitude_q8, 640u);
+  // -2 ln 1e-6 = 27.631 in Q16 by default; P_fa = 1e-4: 18.421; 1: off.
+  EXPECT_EQ(r.detection_multiple_q16, 1810827u);
+  EXPECT_EQ(ReceiverConfig{}.detection_multiple_q16, r.detection_multiple_q16);  // one default
+  p.detection_pfa_fe15 = 100000000000;
+  EXPECT_EQ(ToReceiverConfig(p).detection_multiple_q16, 1207218u);
+  p.detection_pfa_fe15 = impact::kPfaUnitsPerOne;
+  EXPECT_EQ(ToReceiverConfig(p).detection_multiple_q16, 0u);
   p.adc_bits = 16;
   EXPECT_EQ(ToReceiverConfig(p).bank.clip_low, -32768);
 }

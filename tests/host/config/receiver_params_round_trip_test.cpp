@@ -15,7 +15,8 @@ namespace {
 bool SameParams(const ReceiverParams& a, const ReceiverParams& b) {
   bool same = a.sample_rate_hz == b.sample_rate_hz && a.window_samples == b.window_samples && a.method == b.method &&
               a.taper_permille == b.taper_permille && a.estimator == b.estimator && a.min_snr_cb == b.min_snr_cb &&
-              a.min_amplitude_q8 == b.min_amplitude_q8 && a.adc_bits == b.adc_bits && a.psd_x_nm == b.psd_x_nm &&
+              a.min_amplitude_q8 == b.min_amplitude_q8 &&
+              a.detection_pfa_fe15 == b.detection_pfa_fe15 && a.adc_bits == b.adc_bits && a.psd_x_nm == b.psd_x_nm &&
               a.psd_y_nm == b.psd_y_nm && a.kasami_bits == b.kasami_bits && a.num_emitters == b.num_emitters;
   for (size_t k = 0; same && k < a.num_emitters; ++k)
     same = a.emitter[k].id == b.emitter[k].id && a.emitter[k].frequency_mhz == b.emitter[k].frequency_mhz &&
@@ -36,6 +37,7 @@ ReceiverParams RandomValid(std::mt19937_64& rng) {
     p.estimator = pick(0, 1) ? impact::Estimator::kMagnitude : impact::Estimator::kCoherent;
     if (pick(0, 1)) p.min_snr_cb = static_cast<int16_t>(static_cast<int64_t>(pick(0, 29999)) - 9999);
     if (pick(0, 1)) p.min_amplitude_q8 = static_cast<uint32_t>(pick(0, 2) ? pick(1, 1u << 20) : pick(1, 0xFFFFFFFFu));
+    if (pick(0, 1)) p.detection_pfa_fe15 = pick(0, 1) ? pick(1, impact::kPfaUnitsPerOne) : pick(1, 1000);
     p.adc_bits = static_cast<uint8_t>(pick(2, 16));
     p.psd_x_nm = static_cast<uint32_t>(pick(1, kMaxPsdLengthNm));
     p.psd_y_nm = static_cast<uint32_t>(pick(0, 1) ? p.psd_x_nm : pick(1, kMaxPsdLengthNm));
@@ -82,6 +84,18 @@ TEST(ConfigWords, RoundingAndExactness) {
   EXPECT_EQ(ParseReceiverWordsText("min_snr_db=-99.99", "w").min_snr_cb, -9999);
   EXPECT_THROW(ParseReceiverWordsText("min_snr_db=-100", "w"), Error);
   EXPECT_THROW(ParseReceiverWordsText("min_snr_db=1.005", "w"), Error);  // 2 decimals: exact centi-dB
+  const auto pfa = [](const char* w) { return ParseReceiverWordsText(w, "w").detection_pfa_fe15; };
+  EXPECT_EQ(pfa("fs=1000"), impact::kDefaultPfaUnits);
+  EXPECT_EQ(pfa("detection_pfa=0.000000000000001"), 1u);
+  EXPECT_EQ(pfa("detection_pfa=1"), impact::kPfaUnitsPerOne);
+  EXPECT_THROW(pfa("detection_pfa=0"), Error);
+  EXPECT_THROW(pfa("detection_pfa=1.000000000000001"), Error);
+  EXPECT_THROW(pfa("detection_pfa=0.0000000000000001"), Error);  // 16 places
+  EXPECT_THROW(pfa("detection_pfa=1e-6"), Error);                // no exponent in words
+  EXPECT_EQ(ParseReceiverToml("window_samples = 1000\nmethod = \"iq\"\ndetection_pfa = 1e-4\n[psd]\nlength_x_mm = 9\n"
+                              "length_y_mm = 9\n[[emitter]]\nid = 1\nfrequency_hz = 1000\n", "t")
+                .params.detection_pfa_fe15,
+            100000000000u);
   EXPECT_THROW(ParseReceiverWordsText("emitter=1:5.0001", "w"), Error);
   EXPECT_EQ(ParseReceiverWordsText("emitter=1:1000:3", "w").emitter[0].kasami_index, 3);
   try {
@@ -96,12 +110,13 @@ TEST(ConfigWords, WriterPrintsTheExactDecimal) {
   ReceiverParams p;
   p.min_amplitude_q8 = 1;
   p.min_snr_cb = -5;
+  p.detection_pfa_fe15 = 7;
   p.psd_x_nm = 1;
   p.taper_permille = 0;
   p.emitter[p.num_emitters++] = {3, 1, 0};
   EXPECT_EQ(ReceiverWordsText(p),
             "method=iq fs=1000000 window=10000 taper=0 estimator=coherent min_snr_db=-0.05 "
-            "min_amplitude_lsb=0.00390625 psd_x_mm=0.000001 psd_y_mm=9 emitter=3:0.001");
+            "min_amplitude_lsb=0.00390625 detection_pfa=0.000000000000007 psd_x_mm=0.000001 psd_y_mm=9 emitter=3:0.001");
   char small[16];
   EXPECT_EQ(WriteReceiverWords(p, small, sizeof small), 0u);  // too small: refused, not cut
 }
