@@ -15,10 +15,11 @@ set(vlp_fw_clip_cfg "fs=1000000 window=1000 emitter=1:50000 emitter=2:70000 emit
 # The estimator and both thresholds set from the words: about half the rows
 # fall below them (fw_case checks both kinds are there).
 set(vlp_fw_threshold_cfg "${vlp_fw_three_cfg} estimator=magnitude min_snr_db=30.5 min_amplitude_lsb=500.1")
-# Faults the receiver must flag: emitter 2's spot off the PSD at 1.2 L_y/2
-# (flag 16 off_psd), emitter 4 at 130 kHz configured but dark (flag 32
+# Faults the receiver must flag: emitter 2's spot off the PSD at y = 1.2 L_y/2,
+# x = 0 (flag 16 off_psd; make_capture's X:Y split each anode pair, and
+# eqs. (1)-(2) give x = (X - Y)/2, y = (X + Y)/2 of them: 1.2:1.2), emitter 4 at 130 kHz configured but dark (flag 32
 # not_detected, from the default detection_pfa); fw_case checks every row of
 # those two is flagged and no row of the others.
-set(vlp_fw_faults "1000000 65536 14 50000:0.30:-0.20 70000:-0.50:1.2 90000:0.05:0.60")
+set(vlp_fw_faults "1000000 65536 14 50000:0.30:-0.20 70000:1.2:1.2 90000:0.05:0.60")
 set(vlp_fw_faults_cfg "${vlp_fw_three_cfg} emitter=4:130000")
 set(vlp_fw_faults_flagged --flagged 2:16 --flagged 4:32)
