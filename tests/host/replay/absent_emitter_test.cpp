@@ -7,6 +7,7 @@
 // fixes go wrong, so the check can fail.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <regex>
 #include <string>
 
@@ -25,21 +26,22 @@ using test_support::WriteTempFile;
 
 constexpr int kAbsentId = 5;
 
-struct Run {
+struct PipelineResult {
   size_t absent_rows = 0, absent_not_detected = 0;
   size_t real_rows = 0, real_not_detected = 0;
   double xy_mean_mm = -1;
 };
 
 // The bundled scenario at 2 windows per position; the simulator's
-// receiver.toml gains emitter 5 at 130 kHz (and `extra_key` at the top).
-Run Pipeline(const std::string& name, const std::string& extra_key) {
+// receiver.toml gains emitter 5 at 130 kHz (and `extra_key` at the top), the
+// site file a lamp 5 at the ceiling's centre.
+PipelineResult Pipeline(const std::string& name, const std::string& extra_key) {
   const std::string dir = TempPath(name);
   std::string text = ReadFile(std::string(VLP_SOURCE_DIR) + "/scenarios/default.toml");
   text = std::regex_replace(text, std::regex("windows = 10"), "windows = 2");
   const std::string scenario = WriteTempFile(name + "_scenario.toml", text);
   std::string err, out;
-  Run r;
+  PipelineResult r;
   EXPECT_EQ(RunVlp("--quiet simulate " + scenario + " --out-dir " + dir, &err), 0) << err;
   const std::string receiver = ReadFile(dir + "/receiver.toml");
   EXPECT_NE(receiver.find("[[emitter]]"), std::string::npos) << receiver;
@@ -58,9 +60,13 @@ Run Pipeline(const std::string& name, const std::string& extra_key) {
     (absent ? r.absent_rows : r.real_rows)++;
     (absent ? r.absent_not_detected : r.real_not_detected) += not_detected;
   }
+  // The site knows the dark lamp too (it is installed, just not lit).
+  const std::string site = WriteTempFile(name + "_site.toml", ReadFile(std::string(VLP_SOURCE_DIR) + "/scenarios/default-site.toml") +
+                                                                  "[[emitter]]\nid = " + std::to_string(kAbsentId) +
+                                                                  "\nx_mm = 0.0\ny_mm = 0.0\nz_mm = 3000.0\ntolerance_mm = 20.0\n");
   const std::string calib = dir + "/calib.toml";
   EXPECT_EQ(RunVlp("--quiet calibrate --from-replay " + impacts + " --truth " + dir + "/truth.csv --max-positions 6 --site " +
-                       std::string(VLP_SOURCE_DIR) + "/scenarios/default-site.toml --out " + calib,
+                       site + " --out " + calib,
                    &err),
             0)
       << err;
@@ -71,11 +77,13 @@ Run Pipeline(const std::string& name, const std::string& extra_key) {
   const CsvTable accuracy = CsvTable::Read(WriteTempFile(name + "_accuracy.csv", out));
   for (size_t i = 0; i < accuracy.num_rows(); ++i)
     if (accuracy.Text(i, accuracy.Column("error")) == "xy") r.xy_mean_mm = accuracy.Number(i, accuracy.Column("mean"));
+  std::printf("%s: absent emitter %zu/%zu rows not_detected, real %zu/%zu; mean xy error %.3f mm\n", name.c_str(),
+              r.absent_not_detected, r.absent_rows, r.real_not_detected, r.real_rows, r.xy_mean_mm);
   return r;
 }
 
 TEST(AbsentEmitter, EveryRowIsNotDetectedAndTheFixesStayRight) {
-  const Run r = Pipeline("absent_default", "");
+  const PipelineResult r = Pipeline("absent_default", "");
   EXPECT_EQ(r.absent_rows, 24u);
   EXPECT_EQ(r.absent_not_detected, r.absent_rows);
   EXPECT_EQ(r.real_rows, 4 * r.absent_rows);
@@ -85,7 +93,7 @@ TEST(AbsentEmitter, EveryRowIsNotDetectedAndTheFixesStayRight) {
 }
 
 TEST(AbsentEmitter, WithDetectionOffTheAbsentEmitterSpoilsTheFixes) {
-  const Run r = Pipeline("absent_off", "detection_pfa = 1\n");
+  const PipelineResult r = Pipeline("absent_off", "detection_pfa = 1\n");
   EXPECT_EQ(r.absent_not_detected, 0u);
   EXPECT_GT(r.xy_mean_mm, 50) << "mean xy error, mm: the absent emitter's rows are used";
 }
