@@ -133,7 +133,7 @@ const std::vector<FixColumn>& FixColumns() {
       {"window", "", "%.0f", [](const F& f) { return double(f.window); }, "window number (the impact rows' window)"},
       {"t_s", "s", "%.6f", [](const F& f) { return f.t_s; }, "window start"},
       {"x_mm", "mm", "%.4f", [](const F& f) { return Pose(f, [](const F& g) { return g.fix.pose.x_mm; }); },
-       "lens position x, site frame"},
+       "lens position x, site frame (with --frames: the body, output frame)"},
       {"y_mm", "mm", "%.4f", [](const F& f) { return Pose(f, [](const F& g) { return g.fix.pose.y_mm; }); },
        "lens position y"},
       {"z_mm", "mm", "%.4f", [](const F& f) { return Pose(f, [](const F& g) { return g.fix.pose.z_mm; }); },

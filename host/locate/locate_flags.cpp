@@ -84,6 +84,7 @@ std::optional<frames::FrameSetup> ReadFramesFlag(const LocateFlags& flags) {
 
 void ApplyOutputFrame(const frames::FrameSetup& setup, WindowFix* w) {
   Fix& fix = w->fix;
+  if (!w->has_pose()) return;
   const auto& p = fix.pose;
   for (const double v : {p.x_mm, p.y_mm, p.z_mm, p.yaw_rad, p.roll_rad, p.pitch_rad})
     if (!std::isfinite(v)) return;
@@ -91,6 +92,9 @@ void ApplyOutputFrame(const frames::FrameSetup& setup, WindowFix* w) {
   std::string why;
   if (!frames::ToOutputFrame(setup, fix.pose, fix.covariance, &out, &why)) {
     const double nan = std::nan("");
+    // No pose in the output frame: the window has no fix (and says why).
+    w->verdict = Verdict::kNoFix;
+    w->detail = why;
     fix.ok = false;
     fix.error = why;
     fix.pose = {nan, nan, nan, nan, nan, nan};

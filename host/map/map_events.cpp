@@ -51,9 +51,9 @@ std::string CsvNumber(const char* column, const locate::WindowFix& fix) {
   throw std::logic_error(std::string("map: no numeric fixes CSV column '") + column + "'");
 }
 
-// A pose field: null for a window without a position.
+// A pose field: null for a window without a pose (no_fix), as the CSV's empty field.
 std::string PoseNumber(const char* column, const locate::WindowFix& fix) {
-  return fix.fix.ok ? CsvNumber(column, fix) : "null";
+  return fix.has_pose() ? CsvNumber(column, fix) : "null";
 }
 
 template <typename Context>
@@ -141,7 +141,7 @@ const std::vector<Writer<Ellipse>>& EllipseWriters() {
 }
 
 std::string Covariance(const FixContext& c, int i, int j) {
-  return c.fix.fix.fix.ok ? Number("%.9g", c.fix.fix.fix.covariance(i, j)) : "null";
+  return c.fix.fix.has_pose() ? Number("%.9g", c.fix.fix.fix.covariance(i, j)) : "null";
 }
 
 const std::vector<Writer<FixContext>>& FixWriters() {
@@ -151,14 +151,15 @@ const std::vector<Writer<FixContext>>& FixWriters() {
        [](const C& c) { return Integer(c.n); }},
       {{"window", "", "fixes CSV `window`"}, [](const C& c) { return CsvNumber("window", c.fix.fix); }},
       {{"t_s", "s", "fixes CSV `t_s`"}, [](const C& c) { return CsvNumber("t_s", c.fix.fix); }},
-      {{"ok", "", "true: the window has a position (the pose fields below); false: they are null"},
-       [](const C& c) { return std::string(c.fix.fix.fix.ok ? "true" : "false"); }},
+      {{"ok", "", "true: a position to use (status ok or excluded:ID); false: inconsistent (pose shown, flagged) or no_fix (pose fields null)"},
+       [](const C& c) { return std::string(c.fix.fix.located() ? "true" : "false"); }},
       {{"status", "", "fixes CSV `status` (commas as ';')"},
        [](const C& c) {
          std::string status = locate::FixStatus(c.fix.fix);
          for (char& ch : status) ch = ch == ',' ? ';' : ch;
          return JsonString(status);
        }},
+      {{"detail", "", "fixes CSV `detail`: the reason behind the status"}, [](const C& c) { return JsonString(c.fix.fix.detail); }},
       {{"quality", "", "0..100, how far the fix can be trusted (0 without a fix)"},
        [](const C& c) { return Integer(static_cast<uint64_t>(std::max(0, c.fix.fix.fix.quality))); }},
       {{"x_mm", "mm", "fixes CSV `x_mm`; null without a position"}, [](const C& c) { return PoseNumber("x_mm", c.fix.fix); }},
@@ -175,7 +176,7 @@ const std::vector<Writer<FixContext>>& FixWriters() {
        [](const C& c) {
          const auto& fix = c.fix.fix.fix;
          Ellipse e;
-         if (!fix.ok || !Ellipse95(fix.covariance(0, 0), fix.covariance(0, 1), fix.covariance(1, 1), &e))
+         if (!c.fix.fix.has_pose() || !Ellipse95(fix.covariance(0, 0), fix.covariance(0, 1), fix.covariance(1, 1), &e))
            return std::string("null");
          return Object(EllipseWriters(), e);
        }},
@@ -183,10 +184,11 @@ const std::vector<Writer<FixContext>>& FixWriters() {
        [](const C& c) { return CsvNumber("emitters_used", c.fix.fix); }},
       {{"residual_um", "um", "fixes CSV `residual_um`; null without a fix"},
        [](const C& c) { return CsvNumber("residual_um", c.fix.fix); }},
-      {{"excluded", "", "ids of the emitters whose impact point was off the PSD (not used)"},
+      {{"excluded", "", "ids of the emitters left out of the fix: impact point off the PSD, then by the chi^2 test (as `status`)"},
        [](const C& c) {
          std::string out = "[";
-         for (const uint16_t id : c.fix.fix.off_psd) out += (out.size() > 1 ? "," : "") + std::to_string(id);
+         for (const auto* ids : {&c.fix.fix.off_psd, &c.fix.fix.excluded})
+           for (const uint16_t id : *ids) out += (out.size() > 1 ? "," : "") + std::to_string(id);
          return out + "]";
        }},
       {{"rows", "", "the window's impact rows as received, one per emitter (docs/impact-rows.md); flags != 0: not used"},
