@@ -17,6 +17,7 @@ set(VLP_HOST_MODULES
   locate      # positioning from impact points
   decode      # measurement frames (UART/CAN) -> impact rows
   live        # `vlp live` (frames from SocketCAN/serial -> fixes) and `vlp board` (GPIO)
+  mavlink     # `vlp live --mavlink`: fixes to an autopilot (MAVLink headers generated from pymavlink)
   reproduce   # paper table reproductions
   cli         # the `vlp` command
 )

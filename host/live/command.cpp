@@ -1,7 +1,8 @@
 // `vlp live (--can IF | --serial DEV [--baud B] | --candump-file LOG | --uart-file BIN)
 //           --calib calib.toml [--height-mm H | --compute-height] [--yaw-deg Y] [--level]
 //           [--can-base 0x100] [--max-windows N] [--duration-s S] [--out FILE]
-//           [--sync-chip C --sync-line N]`
+//           [--sync-chip C --sync-line N]
+//           [--mavlink URL [--mavlink-message M] [--mavlink-frame F] [--mavlink-sysid N]]`
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -27,6 +28,9 @@
 #include "vlp/live/stop_signal.h"
 #include "vlp/live/uart_file_source.h"
 #include "vlp/locate/locate_flags.h"
+#ifdef VLP_HAVE_MAVLINK
+#include "vlp/mavlink/mavlink_options.h"
+#endif
 
 namespace {
 
@@ -40,6 +44,9 @@ struct LiveArgs {
   double duration_s = 0.0;
   std::string sync_chip = "gpiochip0";
   int sync_line = -1;
+#ifdef VLP_HAVE_MAVLINK
+  vlp::mavlink::MavlinkArgs mavlink;
+#endif
 };
 
 // The epoch line, if --sync-line names one.
@@ -62,6 +69,9 @@ std::unique_ptr<vlp::live::FrameSource> OpenSource(const LiveArgs& a) {
 
 void RunLiveCommand(const LiveArgs& a) {
   if (a.duration_s < 0 || !std::isfinite(a.duration_s)) throw vlp::Error("--duration-s", "must be >= 0 seconds");
+#ifdef VLP_HAVE_MAVLINK
+  const vlp::mavlink::SinkOptions mavlink_options = vlp::mavlink::ToSinkOptions(a.mavlink);  // a bad URL: before any work
+#endif
   std::vector<std::string> inputs{a.calib};
   for (const std::string* in : {&a.serial, &a.candump_file, &a.uart_file})
     if (!in->empty()) inputs.push_back(*in);
@@ -78,6 +88,13 @@ void RunLiveCommand(const LiveArgs& a) {
   options.joined_mid_stream = source->joins_mid_stream();
   options.max_windows = a.max_windows;
   options.epochs = epochs.get();
+#ifdef VLP_HAVE_MAVLINK
+  std::unique_ptr<vlp::mavlink::MavlinkSink> mavlink;
+  if (!a.mavlink.url.empty()) {
+    mavlink = std::make_unique<vlp::mavlink::MavlinkSink>(mavlink_options);
+    options.sinks.push_back(mavlink.get());
+  }
+#endif
   vlp::WarningCap warnings(std::cerr, "vlp live: " + source->name());
   vlp::live::LivePipeline pipeline(source->name(), calibration, options, out, warnings);
   pipeline.Header();
@@ -92,6 +109,9 @@ void RunLiveCommand(const LiveArgs& a) {
   warnings.Summary();
   std::cerr << "vlp live: stopped: " << vlp::live::StopReasonText(reason) << '\n';
   pipeline.WriteSummary(std::cerr);
+#ifdef VLP_HAVE_MAVLINK
+  if (mavlink) mavlink->WriteSummary(std::cerr);
+#endif
   if (epochs) {
     std::cerr << "vlp live: " << a.sync_chip << " line " << a.sync_line << ": " << epochs->edges_seen()
               << " epoch edges\n";
@@ -142,6 +162,9 @@ const vlp::CommandRegistrar kRegistrar("live", [](CLI::App& app) {
   sub->add_option("--sync-line", args->sync_line,
                   "the firmware's epoch line: stamp each fix with its window's capture time from its edges\n"
                   "(t_host_ns..; without it, from the frames' arrival minus the assumed link latency)");
+#ifdef VLP_HAVE_MAVLINK
+  vlp::mavlink::AddMavlinkOptions(sub, &args->mavlink);
+#endif
   sub->callback([args] { RunLiveCommand(*args); });
 });
 
