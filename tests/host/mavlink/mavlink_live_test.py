@@ -215,7 +215,8 @@ def run_case(args, case, message, sysid, chunks, calib):
     stderr_path = os.path.join(work, "stderr.txt")
     with open(stderr_path, "w") as err:
         vlp = subprocess.Popen(cmd, stderr=err)
-        with open(fifo, "w") as feed:  # blocks until vlp opens it
+        # Read-write: never blocks, never EPIPE while vlp checks the input and then opens it.
+        with os.fdopen(os.open(fifo, os.O_RDWR), "w") as feed:
             feed.write(chunks[0])  # the stream config
             feed.flush()
             # A TIMESYNC request, repeated until answered (udp: vlp learns where we are from it).
