@@ -47,7 +47,7 @@ find_package(Threads REQUIRED)
 add_library(vlp_mavlink STATIC link_url.cpp link.cpp pose_message.cpp sent_fields.cpp mavlink_sink.cpp
   mavlink_options.cpp)
 target_include_directories(vlp_mavlink PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(vlp_mavlink PUBLIC vlp_live vlp_common Eigen3::Eigen Threads::Threads PRIVATE vlp_mavlink_c)
+target_link_libraries(vlp_mavlink PUBLIC vlp_live vlp_frames vlp_common Eigen3::Eigen Threads::Threads PRIVATE vlp_mavlink_c)
 add_dependencies(vlp_mavlink vlp_mavlink_headers)
 
 # `vlp live --mavlink ...` (host/live/command.cpp).

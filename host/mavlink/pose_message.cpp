@@ -1,5 +1,7 @@
 #include "vlp/mavlink/pose_message.h"
 
+#include "vlp/frames/enu_ned.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -9,32 +11,10 @@
 namespace vlp::mavlink {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 // Our state order (x, y, z, yaw, roll, pitch).
 enum State { kX, kY, kZ, kYaw, kRoll, kPitch };
 
-double WrapPi(double a) {
-  a = std::fmod(a + kPi, 2 * kPi);
-  if (a < 0) a += 2 * kPi;
-  return a - kPi;
-}
-
 }  // namespace
-
-void SwapSiteToNed(const geometry::Pose<double>& site, const Eigen::Matrix<double, 6, 6>& site_covariance,
-                   geometry::Pose<double>* ned, Eigen::Matrix<double, 6, 6>* ned_covariance) {
-  *ned = {site.y_mm, site.x_mm, -site.z_mm, WrapPi(kPi / 2 - site.yaw_rad), site.roll_rad, -site.pitch_rad};
-  // d(ned)/d(site): a signed permutation.
-  Eigen::Matrix<double, 6, 6> j = Eigen::Matrix<double, 6, 6>::Zero();
-  j(kX, kY) = 1;
-  j(kY, kX) = 1;
-  j(kZ, kZ) = -1;
-  j(kYaw, kYaw) = -1;
-  j(kRoll, kRoll) = 1;
-  j(kPitch, kPitch) = -1;
-  *ned_covariance = j * site_covariance * j.transpose();
-}
 
 std::array<float, 21> MavlinkPoseCovariance(const Eigen::Matrix<double, 6, 6>& c) {
   // MAVLink's state k is our state kFrom[k], in m (positions) and rad.
@@ -72,9 +52,8 @@ bool MakePoseMessage(const live::LiveFix& fix, int64_t now_ns, PoseMessage* m) {
   if (!std::isfinite(p.x_mm) || !std::isfinite(p.y_mm) || !std::isfinite(p.z_mm) || !std::isfinite(p.yaw_rad) ||
       !std::isfinite(p.roll_rad) || !std::isfinite(p.pitch_rad))
     return false;  // never a NaN position (a fix marked ok does not have one)
-  geometry::Pose<double> ned;
-  Eigen::Matrix<double, 6, 6> ned_covariance;
-  SwapSiteToNed(p, f.covariance, &ned, &ned_covariance);
+  const frames::PoseWithCovariance local = frames::SwapEnuNed(p, f.covariance);
+  const geometry::Pose<double>& ned = local.pose;
   m->capture_time = fix.stamp.kind != live::CaptureStamp::Kind::kNone;
   m->time_usec = m->capture_time ? CaptureMidpointUsec(fix.stamp) : static_cast<uint64_t>(std::max<int64_t>(now_ns, 0) / 1000);
   m->x = static_cast<float>(ned.x_mm * 1e-3);
@@ -84,7 +63,7 @@ bool MakePoseMessage(const live::LiveFix& fix, int64_t now_ns, PoseMessage* m) {
   m->pitch = static_cast<float>(ned.pitch_rad);
   m->yaw = static_cast<float>(ned.yaw_rad);
   m->q = QuaternionFromEuler(ned.roll_rad, ned.pitch_rad, ned.yaw_rad);
-  m->covariance = MavlinkPoseCovariance(ned_covariance);
+  m->covariance = MavlinkPoseCovariance(local.covariance);
   m->quality = static_cast<int8_t>(std::clamp(f.quality, 0, 100));
   return true;
 }

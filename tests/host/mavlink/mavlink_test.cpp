@@ -1,5 +1,6 @@
-// The MAVLink output's pieces: URL parsing, the site-to-NED pose and
-// covariance, the quaternion, and what a located window becomes.
+// The MAVLink output's pieces: URL parsing, the covariance in MAVLink's
+// order and units, the quaternion, and what a located window becomes (the
+// ENU -> NED turn itself is frames::SwapEnuNed's, tested in tests/host/frames).
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -70,68 +71,46 @@ Eigen::Matrix3d Rotation(double yaw, double pitch, double roll) {
       .toRotationMatrix();
 }
 
-// The NED pose's rotation is T·R_site·F: site (x, y, z up) -> (north = y, east = x, down = -z), body FLU -> FRD.
-TEST(SiteToNed, IsTheRotationOfTheAxes) {
+locate::WindowFix Located(const geometry::Pose<double>& pose) {
+  locate::WindowFix window{7, 0.07, {}, {}};
+  window.fix.ok = true;
+  window.fix.pose = pose;
+  window.fix.covariance = Eigen::Matrix<double, 6, 6>::Identity();
+  return window;
+}
+
+// The message's attitude is T·R_site·F: site (x, y, z up) -> (north = y,
+// east = x, down = -z), body FLU -> FRD; q and the Euler angles agree.
+TEST(PoseMessage, AttitudeIsTheRotationOfTheAxes) {
   Eigen::Matrix3d t;
   t << 0, 1, 0, 1, 0, 0, 0, 0, -1;
   const Eigen::Matrix3d f = Eigen::Vector3d(1, -1, -1).asDiagonal();
+  const std::string line = "csv\n";
   for (const geometry::Pose<double>& site :
        {geometry::Pose<double>{100, -200, 1500, 0.3, 0.05, -0.08}, geometry::Pose<double>{-1, 2, 3, -2.9, -0.2, 0.3},
         geometry::Pose<double>{0, 0, 0, 0, 0, 0}, geometry::Pose<double>{5, 6, 7, 3.1, 0.01, 0.4}}) {
-    geometry::Pose<double> ned;
-    Eigen::Matrix<double, 6, 6> ignored;
-    SwapSiteToNed(site, Eigen::Matrix<double, 6, 6>::Identity(), &ned, &ignored);
-    EXPECT_EQ(ned.x_mm, site.y_mm);
-    EXPECT_EQ(ned.y_mm, site.x_mm);
-    EXPECT_EQ(ned.z_mm, -site.z_mm);
-    EXPECT_GE(ned.yaw_rad, -kPi);
-    EXPECT_LT(ned.yaw_rad, kPi);
+    PoseMessage m;
+    ASSERT_TRUE(MakePoseMessage({Located(site), live::CaptureStamp{}, line}, 0, &m));
+    EXPECT_FLOAT_EQ(m.x, static_cast<float>(site.y_mm * 1e-3));
+    EXPECT_FLOAT_EQ(m.y, static_cast<float>(site.x_mm * 1e-3));
+    EXPECT_FLOAT_EQ(m.z, static_cast<float>(-site.z_mm * 1e-3));
+    EXPECT_GE(m.yaw, -kPi);
+    EXPECT_LE(m.yaw, kPi);
     const Eigen::Matrix3d want = t * Rotation(site.yaw_rad, site.pitch_rad, site.roll_rad) * f;
-    EXPECT_LT((Rotation(ned.yaw_rad, ned.pitch_rad, ned.roll_rad) - want).norm(), 1e-12);
-    // The quaternion sent is the same rotation.
-    const std::array<float, 4> q = QuaternionFromEuler(ned.roll_rad, ned.pitch_rad, ned.yaw_rad);
-    EXPECT_GE(q[0], 0.0f);
-    const Eigen::Quaterniond qd(q[0], q[1], q[2], q[3]);
-    EXPECT_NEAR(qd.norm(), 1.0, 1e-6);
-    EXPECT_LT((qd.toRotationMatrix() - want).norm(), 1e-6);
+    EXPECT_LT((Rotation(m.yaw, m.pitch, m.roll) - want).norm(), 1e-6);
+    EXPECT_GE(m.q[0], 0.0f);
+    const Eigen::Quaterniond q(m.q[0], m.q[1], m.q[2], m.q[3]);
+    EXPECT_NEAR(q.norm(), 1.0, 1e-6);
+    EXPECT_LT((q.toRotationMatrix() - want).norm(), 1e-6);
   }
   // A level receiver with yaw 0 (body x along site x = east) heads east in NED: yaw +90 deg.
-  geometry::Pose<double> ned;
-  Eigen::Matrix<double, 6, 6> ignored;
-  SwapSiteToNed({0, 0, 0, 0, 0, 0}, Eigen::Matrix<double, 6, 6>::Zero(), &ned, &ignored);
-  EXPECT_NEAR(ned.yaw_rad, kPi / 2, 1e-15);
+  PoseMessage m;
+  ASSERT_TRUE(MakePoseMessage({Located({0, 0, 0, 0, 0, 0}), live::CaptureStamp{}, line}, 0, &m));
+  EXPECT_FLOAT_EQ(m.yaw, static_cast<float>(kPi / 2));
+  EXPECT_NEAR(m.q[0], std::sqrt(0.5), 1e-7);
+  EXPECT_NEAR(m.q[3], std::sqrt(0.5), 1e-7);
   const std::array<float, 4> q = QuaternionFromEuler(0, 0, kPi / 2);
-  EXPECT_NEAR(q[0], std::sqrt(0.5), 1e-7);
-  EXPECT_NEAR(q[3], std::sqrt(0.5), 1e-7);
-}
-
-// The covariance goes through the Jacobian of the pose conversion: checked
-// against finite differences of SwapSiteToNed itself.
-TEST(SiteToNed, CovarianceFollowsTheJacobian) {
-  const geometry::Pose<double> site{100, -200, 1500, 0.3, 0.05, -0.08};
-  Eigen::Matrix<double, 6, 6> a;
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) a(i, j) = 0.1 * (i + 1) + 0.01 * (j + 1) * (i % 2 ? -1 : 1);
-  const Eigen::Matrix<double, 6, 6> covariance = a * a.transpose();
-  geometry::Pose<double> ned;
-  Eigen::Matrix<double, 6, 6> ned_covariance;
-  SwapSiteToNed(site, covariance, &ned, &ned_covariance);
-  auto vec = [](const geometry::Pose<double>& p) {
-    Eigen::Matrix<double, 6, 1> v;
-    v << p.x_mm, p.y_mm, p.z_mm, p.yaw_rad, p.roll_rad, p.pitch_rad;
-    return v;
-  };
-  Eigen::Matrix<double, 6, 6> j;
-  const double h = 1e-6;
-  for (int k = 0; k < 6; ++k) {
-    Eigen::Matrix<double, 6, 1> s = vec(site);
-    s(k) += h;
-    geometry::Pose<double> moved;
-    Eigen::Matrix<double, 6, 6> ignored;
-    SwapSiteToNed({s(0), s(1), s(2), s(3), s(4), s(5)}, covariance, &moved, &ignored);
-    j.col(k) = (vec(moved) - vec(ned)) / h;
-  }
-  EXPECT_LT((ned_covariance - j * covariance * j.transpose()).norm(), 1e-6 * covariance.norm());
+  EXPECT_EQ(q, m.q);
 }
 
 TEST(PoseCovariance, ReorderedToMavlinkStatesInMetres) {
@@ -174,12 +153,12 @@ TEST(PoseCovariance, UnknownIsNan) {
 }
 
 TEST(PoseMessage, LocatedWindowOnly) {
-  locate::WindowFix window{7, 0.07, {}, {}};
-  window.fix.ok = true;
-  window.fix.pose = {1234.5, -678.25, 950.0, 0.25, 0.0, 0.0};
+  locate::WindowFix window = Located({1234.5, -678.25, 950.0, 0.25, 0.0, 0.0});
+  window.fix.covariance = Eigen::Matrix<double, 6, 6>::Zero();
   window.fix.covariance(0, 0) = 1.0;
   window.fix.covariance(1, 1) = 4.0;
   window.fix.covariance(3, 3) = 1e-4;
+  window.fix.covariance(0, 3) = window.fix.covariance(3, 0) = 5e-3;  // x-yaw (mm rad)
   window.fix.quality = 87;
   live::CaptureStamp stamp;
   stamp.kind = live::CaptureStamp::Kind::kArrival;
@@ -198,6 +177,9 @@ TEST(PoseMessage, LocatedWindowOnly) {
   EXPECT_FLOAT_EQ(m.covariance[0], 4e-6f);  // north = site y
   EXPECT_FLOAT_EQ(m.covariance[6], 1e-6f);
   EXPECT_FLOAT_EQ(m.covariance[20], 1e-4f);
+  // site x = MAVLink y, site yaw = pi/2 - MAVLink yaw: (y, yaw) = -(x, yaw) in m rad.
+  EXPECT_FLOAT_EQ(m.covariance[UpperTriangleIndex(1, 5)], -5e-6f);
+  EXPECT_EQ(m.covariance[UpperTriangleIndex(0, 5)], 0.0f);
   EXPECT_EQ(m.quality, 87);
   // No capture stamp: the send time.
   ASSERT_TRUE(MakePoseMessage({window, live::CaptureStamp{}, line}, 5000000999, &m));

@@ -14,17 +14,9 @@
 
 namespace vlp::mavlink {
 
-// The site frame (x, y, z up; docs/geometry.md) and the receiver body (x
-// forward, y left, z along the optical axis, up) turned into a z-down frame
-// and body FRD: north = y, east = x, down = -z; R_ned_from_frd =
-// T·R_site_from_body·F (T swaps x, y and negates z, F = diag(1, -1, -1)),
-// which is Rz(pi/2 - yaw)·Ry(-pitch)·Rx(roll): yaw' = pi/2 - yaw (wrapped to
-// [-pi, pi)), pitch' = -pitch, roll' = roll. The covariance (x, y, z, yaw,
-// roll, pitch; mm, rad) goes through the same (constant) Jacobian, order and
-// units kept. Stand-in for the frames module's frames::SwapEnuNed until it
-// lands; then this calls it.
-void SwapSiteToNed(const geometry::Pose<double>& site, const Eigen::Matrix<double, 6, 6>& site_covariance,
-                   geometry::Pose<double>* ned, Eigen::Matrix<double, 6, 6>* ned_covariance);
+// The pose is turned into MAVLink's z-down local frame with the body FRD by
+// frames::SwapEnuNed (x = site y, y = site x, z = -site z; yaw' = pi/2 - yaw,
+// pitch' = -pitch, roll' = roll; the covariance through its Jacobian).
 
 // Index of (row, col), row <= col, in MAVLink's row-major upper triangle of a 6x6 matrix.
 constexpr size_t UpperTriangleIndex(size_t row, size_t col) { return row * 6 - row * (row - 1) / 2 + (col - row); }
