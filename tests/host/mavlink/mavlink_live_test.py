@@ -2,7 +2,7 @@
 """`vlp live --mavlink` end to end, with pymavlink as the receiving client.
 
 A recorded run (make_mavlink_recording: a candump log of WINDOWS window reports
-of known, tilted poses, window NO_FIX with every emitter flagged) is fed through
+of the live tests' known poses, window NO_FIX with every emitter flagged) is fed through
 a FIFO, one window every PACE_S seconds, to `vlp live --candump-file FIFO
 --mavlink URL`. The client reads the link's raw bytes and checks, per case
 (udpout + ODOMETRY, udp + VISION_POSITION_ESTIMATE, serial over a
@@ -310,7 +310,7 @@ def bad_urls(args, calib, log):
                          ("serial:/nonexistent/tty:115200", "no such serial device")]:
         p = subprocess.run([args.vlp, "live", "--candump-file", log, "--calib", calib, "--mavlink", url],
                            capture_output=True, text=True)
-        lines = p.stderr.splitlines()
+        lines = [l for l in p.stderr.splitlines() if not l.startswith("vlp live: note: ")]
         check(p.returncode == 2 and len(lines) == 1 and lines[0].startswith("vlp: error: --mavlink: ") and problem in lines[0]
               and p.stdout == "", "bad URL %s: exit %d, stderr %r, stdout %r" % (url, p.returncode, p.stderr, p.stdout))
 
