@@ -5,8 +5,8 @@ A recorded run (make_mavlink_recording: a candump log of WINDOWS window reports
 of the live tests' known poses, window NO_FIX with every emitter flagged) is fed through
 a FIFO, one window every PACE_S seconds, to `vlp live --candump-file FIFO
 --mavlink URL`. The client reads the link's raw bytes and checks, per case
-(udpout + ODOMETRY, udp + VISION_POSITION_ESTIMATE, serial over a
-pseudo-terminal + ODOMETRY):
+(udpout + ODOMETRY, udp + VISION_POSITION_ESTIMATE with system id 42, serial
+over a pseudo-terminal + ODOMETRY in local_ned):
   - every frame is MAVLink 2, unsigned, with a valid CRC (pymavlink's parser),
     from our system id and component 197;
   - one position message per located window of the fixes CSV, none for the
@@ -198,8 +198,8 @@ def close(a, b, tol):
     return abs(a - b) <= tol
 
 
-def run_case(args, case, message, sysid, chunks, calib):
-    print("case %s %s sysid %d" % (case, message, sysid), file=sys.stderr)
+def run_case(args, case, message, sysid, frame, chunks, calib):
+    print("case %s %s sysid %d %s" % (case, message, sysid, frame), file=sys.stderr)
     work = os.path.join(args.work, case)
     os.makedirs(work, exist_ok=True)
     fifo = os.path.join(work, "frames.fifo")
@@ -212,6 +212,8 @@ def run_case(args, case, message, sysid, chunks, calib):
            "--mavlink-message", message]
     if sysid != 1:
         cmd += ["--mavlink-sysid", str(sysid)]
+    if frame != "local_frd":
+        cmd += ["--mavlink-frame", frame]
     stderr_path = os.path.join(work, "stderr.txt")
     with open(stderr_path, "w") as err:
         vlp = subprocess.Popen(cmd, stderr=err)
@@ -263,7 +265,8 @@ def run_case(args, case, message, sysid, chunks, calib):
             q = Quaternion([w["roll"], w["pitch"], w["yaw"]]).q  # pymavlink's own conversion
             sign = 1 if q[0] * m.q[0] + q[1] * m.q[1] + q[2] * m.q[2] + q[3] * m.q[3] >= 0 else -1
             check(all(close(m.q[k], sign * q[k], 1e-5) for k in range(4)), at + "q %s, want %s" % (list(m.q), list(q)))
-            check(m.frame_id == mavlink2.MAV_FRAME_LOCAL_FRD and m.child_frame_id == mavlink2.MAV_FRAME_BODY_FRD,
+            frame_id = mavlink2.MAV_FRAME_LOCAL_NED if frame == "local_ned" else mavlink2.MAV_FRAME_LOCAL_FRD
+            check(m.frame_id == frame_id and m.child_frame_id == mavlink2.MAV_FRAME_BODY_FRD,
                   at + "frames %d/%d" % (m.frame_id, m.child_frame_id))
             check(m.estimator_type == mavlink2.MAV_ESTIMATOR_TYPE_VISION and m.reset_counter == 0,
                   at + "estimator %d reset %d" % (m.estimator_type, m.reset_counter))
@@ -337,9 +340,9 @@ def main():
     assert len(chunks) == WINDOWS + 1, len(chunks)
     start = time.monotonic()
     bad_urls(args, calib, log)
-    run_case(args, "udpout", "odometry", 1, chunks, calib)
-    run_case(args, "udp", "vision_position_estimate", 42, chunks, calib)
-    run_case(args, "serial", "odometry", 1, chunks, calib)
+    run_case(args, "udpout", "odometry", 1, "local_frd", chunks, calib)
+    run_case(args, "udp", "vision_position_estimate", 42, "local_frd", chunks, calib)
+    run_case(args, "serial", "odometry", 1, "local_ned", chunks, calib)
     print("mavlink_live_test: %.1f s, %d failures" % (time.monotonic() - start, len(failures)), file=sys.stderr)
     return 1 if failures else 0
 
