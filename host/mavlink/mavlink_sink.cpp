@@ -143,10 +143,16 @@ void MavlinkSink::SendPending() {
                                                      m.x, m.y, m.z, m.roll, m.pitch, m.yaw, m.covariance.data(), 0);
     }
     uint8_t buffer[MAVLINK_MAX_PACKET_LEN];
-    if (SendBytes(buffer, mavlink_msg_to_send_buffer(buffer, &msg))) {
-      std::lock_guard<std::mutex> lock(mutex_);
+    const bool sent = SendBytes(buffer, mavlink_msg_to_send_buffer(buffer, &msg));
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (sent) {
       ++counts_.positions_sent;
       if (!m.capture_time) ++counts_.send_time_stamped;
+    } else if (stop_ && !link_->waiting_for_peer()) {
+      // The run is over and the link is stuck: the rest is dropped, not waited for.
+      counts_.queue_dropped += queue_.size();
+      queue_.clear();
+      return;
     }
   }
 }

@@ -1,4 +1,4 @@
-vlp_add_gtest(mavlink_tests SOURCES mavlink_test.cpp fields_doc_test.cpp LIBS vlp_mavlink vlp_mavlink_c)
+vlp_add_gtest(mavlink_tests SOURCES mavlink_test.cpp fields_doc_test.cpp sink_test.cpp LIBS vlp_mavlink vlp_mavlink_c util)
 # docs/mavlink.md against SentFields(), with the rows tests' markdown table reader.
 target_compile_definitions(mavlink_tests PRIVATE VLP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(mavlink_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/host/rows)

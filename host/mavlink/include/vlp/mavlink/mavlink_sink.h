@@ -58,7 +58,8 @@ class MavlinkSink : public live::FixSink {
   MavlinkSink& operator=(const MavlinkSink&) = delete;
 
   void TakeFix(const live::LiveFix& fix) override;
-  // Sends what is queued, then stops the thread (heartbeats end). Idempotent.
+  // Sends what is queued (a send that fails now drops the rest, counted: a stuck link is not
+  // waited for), then stops the thread (heartbeats end). Idempotent.
   void Finish() override;
 
   SinkCounts counts() const;
