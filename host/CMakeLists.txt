@@ -19,7 +19,9 @@ set(VLP_HOST_MODULES
   decode      # measurement frames (UART/CAN) -> impact rows
   live        # `vlp live` (frames from SocketCAN/serial -> fixes) and `vlp board` (GPIO)
   mavlink     # `vlp live --mavlink`: fixes to an autopilot (MAVLink headers generated from pymavlink)
+  map         # the live map of `vlp live --http` (cpp-httplib, Server-Sent Events)
   reproduce   # paper table reproductions
+  report      # `vlp report`: the HTML page of a run (cairo plots)
   cli         # the `vlp` command
 )
 # Developers may build a subset (e.g. -DVLP_ONLY_MODULES="common;reference").

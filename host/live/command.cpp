@@ -1,10 +1,11 @@
 // `vlp live (--can IF | --serial DEV [--baud B] | --candump-file LOG | --uart-file BIN)
 //           --calib calib.toml [--height-mm H | --compute-height] [--yaw-deg Y] [--level]
 //           [--can-base 0x100] [--max-windows N] [--duration-s S] [--out FILE]
-//           [--sync-chip C --sync-line N]
+//           [--sync-chip C --sync-line N] [--http [ADDR:]PORT [--http-bind ADDR] [--http-linger-s S]]
 //           [--mavlink URL [--mavlink-message M] [--mavlink-frame F] [--mavlink-sysid N]]`
 #include <CLI/CLI.hpp>
 
+#include <atomic>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -31,6 +32,9 @@
 #ifdef VLP_HAVE_MAVLINK
 #include "vlp/mavlink/mavlink_options.h"
 #endif
+#ifdef VLP_HAVE_MAP
+#include "vlp/map/map_server.h"
+#endif
 
 namespace {
 
@@ -47,6 +51,52 @@ struct LiveArgs {
 #ifdef VLP_HAVE_MAVLINK
   vlp::mavlink::MavlinkArgs mavlink;
 #endif
+  std::string http, http_bind;
+  double http_linger_s = 0.0;
+};
+
+// The live map (docs/live-map.md), if --http asks for it.
+std::unique_ptr<vlp::live::FixSink> OpenMap(const LiveArgs& a, const vlp::calib::Calibration& calibration) {
+  if (a.http.empty()) {
+    if (!a.http_bind.empty()) throw vlp::Error("--http-bind", "needs --http [ADDR:]PORT");
+    if (a.http_linger_s > 0) throw vlp::Error("--http-linger-s", "needs --http [ADDR:]PORT");
+    return nullptr;
+  }
+#ifdef VLP_HAVE_MAP
+  vlp::map::MapOptions options;
+  vlp::map::ParseHttpEndpoint(a.http, &options.address, &options.port);
+  if (!a.http_bind.empty()) {
+    if (a.http.find(':') != std::string::npos && options.address != a.http_bind)
+      throw vlp::Error("--http-bind", a.http_bind + " and --http " + a.http + " name two addresses");
+    options.address = a.http_bind;
+  }
+  auto map = std::make_unique<vlp::map::MapServer>(calibration, options);
+  std::cerr << "vlp live: map: " << map->url() << '\n';
+  return map;
+#else
+  (void)calibration;
+  throw vlp::Error("--http", "this vlp is built without cpp-httplib (apt install libcpp-httplib-dev)");
+#endif
+}
+
+// At the end of the run: the map serves --http-linger-s more (Ctrl-C ends
+// it), then lets its clients read the end, stops and says what it sent.
+struct MapCloser {
+  vlp::live::FixSink* sink;
+  const LiveArgs& a;
+  const std::atomic<bool>& stop;
+  ~MapCloser() {
+#ifdef VLP_HAVE_MAP
+    auto* map = static_cast<vlp::map::MapServer*>(sink);  // OpenMap's
+    if (map == nullptr) return;
+    map->Linger(a.http_linger_s, &stop);
+    map->Stop();
+    std::cerr << "vlp live: map: " << map->events() << " fix events";
+    if (map->skipped_events() > 0) std::cerr << ", " << map->skipped_events() << " skipped for clients that fell behind";
+    if (map->refused_streams() > 0) std::cerr << ", " << map->refused_streams() << " event streams refused (too many)";
+    std::cerr << '\n';
+#endif
+  }
 };
 
 // The epoch line, if --sync-line names one.
@@ -73,16 +123,19 @@ void RunLiveCommand(const LiveArgs& a) {
   const vlp::mavlink::SinkOptions mavlink_options = vlp::mavlink::ToSinkOptions(a.mavlink);  // a bad URL: before any work
 #endif
   std::vector<std::string> inputs{a.calib};
+  if (!a.flags.frames.empty()) inputs.push_back(a.flags.frames);
   for (const std::string* in : {&a.serial, &a.candump_file, &a.uart_file})
     if (!in->empty()) inputs.push_back(*in);
   vlp::OutputFile output(a.out, inputs);
   const vlp::calib::Calibration calibration = vlp::calib::ReadCalibration(a.calib);
   const std::unique_ptr<vlp::live::FrameSource> source = OpenSource(a);
   const std::unique_ptr<vlp::live::EpochListener> epochs = OpenEpochs(a);
+  const std::unique_ptr<vlp::live::FixSink> map = OpenMap(a, calibration);
   std::ostream& out = output.stream();
   vlp::live::LiveOptions options;
   std::vector<std::string> notes;
   options.locate = vlp::locate::ToLocateOptions(a.flags, calibration, &notes);
+  options.frames = vlp::locate::ReadFramesFlag(a.flags);
   for (const std::string& n : notes) std::cerr << "vlp live: note: " << n << '\n';
   options.can_base = a.can_base;
   options.joined_mid_stream = source->joins_mid_stream();
@@ -91,10 +144,13 @@ void RunLiveCommand(const LiveArgs& a) {
 #ifdef VLP_HAVE_MAVLINK
   std::unique_ptr<vlp::mavlink::MavlinkSink> mavlink;
   if (!a.mavlink.url.empty()) {
-    mavlink = std::make_unique<vlp::mavlink::MavlinkSink>(mavlink_options);
+    vlp::mavlink::SinkOptions sink_options = mavlink_options;
+    if (options.frames) sink_options.pose_axes = options.frames->output.axes;  // --frames: NED poses sent as they are
+    mavlink = std::make_unique<vlp::mavlink::MavlinkSink>(sink_options);
     options.sinks.push_back(mavlink.get());
   }
 #endif
+  if (map) options.sinks.push_back(map.get());
   vlp::WarningCap warnings(std::cerr, "vlp live: " + source->name());
   vlp::live::LivePipeline pipeline(source->name(), calibration, options, out, warnings);
   pipeline.Header();
@@ -102,6 +158,9 @@ void RunLiveCommand(const LiveArgs& a) {
   vlp::live::RunLimits limits;
   limits.duration_s = a.duration_s;
   limits.stop = &stop.flag();
+  // However the run ends (after the summary, the output kept or not): the
+  // map serves --http-linger-s more, then lets its clients read the end.
+  const MapCloser map_closer{map.get(), a, stop.flag()};
   std::string failure;
   const vlp::live::StopReason reason = vlp::live::RunLive(*source, pipeline, limits, &failure);
   out.flush();
@@ -165,6 +224,16 @@ const vlp::CommandRegistrar kRegistrar("live", [](CLI::App& app) {
 #ifdef VLP_HAVE_MAVLINK
   vlp::mavlink::AddMavlinkOptions(sub, &args->mavlink);
 #endif
+  sub->add_option("--http", args->http,
+                  "serve the live map (docs/live-map.md) on [ADDR:]PORT, e.g. 8080 or 127.0.0.1:8080\n"
+                  "(address 127.0.0.1 unless given; port 0: any free port, its URL on stderr)");
+  sub->add_option("--http-bind", args->http_bind,
+                  "the map's address (default 127.0.0.1; 0.0.0.0: every interface, unauthenticated)");
+  sub->add_option("--http-linger-s", args->http_linger_s,
+                  "keep serving the map S seconds after the run ends (then at most 2 s more while\n"
+                  "connected pages read the end; Ctrl-C ends it)")
+      ->check(vlp::cli::NonNegative())
+      ->capture_default_str();
   sub->callback([args] { RunLiveCommand(*args); });
 });
 

@@ -47,7 +47,7 @@ MavlinkSink::~MavlinkSink() {
 
 void MavlinkSink::TakeFix(const live::LiveFix& fix) {
   PoseMessage m;
-  const bool located = MakePoseMessage(fix, RealtimeNs(), &m);
+  const bool located = MakePoseMessage(fix, RealtimeNs(), &m, options_.pose_axes);
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!located) {

@@ -45,14 +45,15 @@ uint64_t CaptureMidpointUsec(const live::CaptureStamp& stamp) {
   return mid > 0 ? static_cast<uint64_t>(mid / 1000) : 0;
 }
 
-bool MakePoseMessage(const live::LiveFix& fix, int64_t now_ns, PoseMessage* m) {
+bool MakePoseMessage(const live::LiveFix& fix, int64_t now_ns, PoseMessage* m, frames::Axes axes) {
   const locate::Fix& f = fix.fix.fix;
   if (!f.ok) return false;
   const geometry::Pose<double>& p = f.pose;
   if (!std::isfinite(p.x_mm) || !std::isfinite(p.y_mm) || !std::isfinite(p.z_mm) || !std::isfinite(p.yaw_rad) ||
       !std::isfinite(p.roll_rad) || !std::isfinite(p.pitch_rad))
     return false;  // never a NaN position (a fix marked ok does not have one)
-  const frames::PoseWithCovariance local = frames::SwapEnuNed(p, f.covariance);
+  const frames::PoseWithCovariance local = axes == frames::Axes::kNed ? frames::PoseWithCovariance{p, f.covariance}
+                                                                       : frames::SwapEnuNed(p, f.covariance);
   const geometry::Pose<double>& ned = local.pose;
   m->capture_time = fix.stamp.kind != live::CaptureStamp::Kind::kNone;
   m->time_usec = m->capture_time ? CaptureMidpointUsec(fix.stamp) : static_cast<uint64_t>(std::max<int64_t>(now_ns, 0) / 1000);

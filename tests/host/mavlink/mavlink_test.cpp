@@ -181,6 +181,14 @@ TEST(PoseMessage, LocatedWindowOnly) {
   EXPECT_FLOAT_EQ(m.covariance[UpperTriangleIndex(1, 5)], -5e-6f);
   EXPECT_EQ(m.covariance[UpperTriangleIndex(0, 5)], 0.0f);
   EXPECT_EQ(m.quality, 87);
+  // A pose already in NED/FRD (vlp live --frames with axes = "ned") is sent as it is.
+  ASSERT_TRUE(MakePoseMessage({window, stamp, line}, 42, &m, frames::Axes::kNed));
+  EXPECT_FLOAT_EQ(m.x, 1.2345f);
+  EXPECT_FLOAT_EQ(m.y, -0.67825f);
+  EXPECT_FLOAT_EQ(m.z, 0.95f);
+  EXPECT_FLOAT_EQ(m.yaw, 0.25f);
+  EXPECT_FLOAT_EQ(m.covariance[0], 1e-6f);
+  EXPECT_FLOAT_EQ(m.covariance[UpperTriangleIndex(0, 5)], 5e-6f);
   // No capture stamp: the send time.
   ASSERT_TRUE(MakePoseMessage({window, live::CaptureStamp{}, line}, 5000000999, &m));
   EXPECT_FALSE(m.capture_time);

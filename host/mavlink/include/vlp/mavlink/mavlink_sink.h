@@ -32,6 +32,7 @@ struct SinkOptions {
   PositionMessage message = PositionMessage::kOdometry;
   LocalFrame frame = LocalFrame::kLocalFrd;
   uint8_t system_id = 1;
+  frames::Axes pose_axes = frames::Axes::kEnu;  // of the poses vlp live hands over (--frames)
 };
 
 // Our component id (MAV_COMP_ID_VISUAL_INERTIAL_ODOMETRY) and HEARTBEAT type.

@@ -9,14 +9,17 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "vlp/frames/frames_file.h"
 #include "vlp/geometry/receiver_parameters.h"
 #include "vlp/live/fix_sink.h"
 
 namespace vlp::mavlink {
 
-// The pose is turned into MAVLink's z-down local frame with the body FRD by
-// frames::SwapEnuNed (x = site y, y = site x, z = -site z; yaw' = pi/2 - yaw,
-// pitch' = -pitch, roll' = roll; the covariance through its Jacobian).
+// A pose in ENU axes with the body FLU (the site frame, or a --frames output
+// frame with axes = "enu") is turned into MAVLink's z-down local frame with
+// the body FRD by frames::SwapEnuNed (x = y, y = x, z = -z; yaw' = pi/2 - yaw,
+// pitch' = -pitch, roll' = roll; the covariance through its Jacobian); a
+// pose already NED/FRD (--frames with axes = "ned") is sent as it is.
 
 // Index of (row, col), row <= col, in MAVLink's row-major upper triangle of a 6x6 matrix.
 constexpr size_t UpperTriangleIndex(size_t row, size_t col) { return row * 6 - row * (row - 1) / 2 + (col - row); }
@@ -44,7 +47,8 @@ struct PoseMessage {
 uint64_t CaptureMidpointUsec(const live::CaptureStamp& stamp);
 
 // False for a window without a position (nothing is sent). now_ns: CLOCK_REALTIME, used when the
-// window has no capture stamp.
-bool MakePoseMessage(const live::LiveFix& fix, int64_t now_ns, PoseMessage* message);
+// window has no capture stamp. axes: those of the fix's pose (LiveOptions::frames; ENU without).
+bool MakePoseMessage(const live::LiveFix& fix, int64_t now_ns, PoseMessage* message,
+                     frames::Axes axes = frames::Axes::kEnu);
 
 }  // namespace vlp::mavlink
