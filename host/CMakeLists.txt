@@ -18,6 +18,7 @@ set(VLP_HOST_MODULES
   locate      # positioning from impact points
   decode      # measurement frames (UART/CAN) -> impact rows
   live        # `vlp live` (frames from SocketCAN/serial -> fixes) and `vlp board` (GPIO)
+  mavlink     # `vlp live --mavlink`: fixes to an autopilot (MAVLink headers generated from pymavlink)
   map         # the live map of `vlp live --http` (cpp-httplib, Server-Sent Events)
   reproduce   # paper table reproductions
   report      # `vlp report`: the HTML page of a run (cairo plots)

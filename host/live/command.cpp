@@ -1,7 +1,8 @@
 // `vlp live (--can IF | --serial DEV [--baud B] | --candump-file LOG | --uart-file BIN)
 //           --calib calib.toml [--height-mm H | --compute-height] [--yaw-deg Y] [--level]
 //           [--can-base 0x100] [--max-windows N] [--duration-s S] [--out FILE]
-//           [--sync-chip C --sync-line N] [--http [ADDR:]PORT [--http-bind ADDR] [--http-linger-s S]]`
+//           [--sync-chip C --sync-line N] [--http [ADDR:]PORT [--http-bind ADDR] [--http-linger-s S]]
+//           [--mavlink URL [--mavlink-message M] [--mavlink-frame F] [--mavlink-sysid N]]`
 #include <CLI/CLI.hpp>
 
 #include <atomic>
@@ -28,6 +29,9 @@
 #include "vlp/live/stop_signal.h"
 #include "vlp/live/uart_file_source.h"
 #include "vlp/locate/locate_flags.h"
+#ifdef VLP_HAVE_MAVLINK
+#include "vlp/mavlink/mavlink_options.h"
+#endif
 #ifdef VLP_HAVE_MAP
 #include "vlp/map/map_server.h"
 #endif
@@ -44,6 +48,9 @@ struct LiveArgs {
   double duration_s = 0.0;
   std::string sync_chip = "gpiochip0";
   int sync_line = -1;
+#ifdef VLP_HAVE_MAVLINK
+  vlp::mavlink::MavlinkArgs mavlink;
+#endif
   std::string http, http_bind;
   double http_linger_s = 0.0;
 };
@@ -112,6 +119,9 @@ std::unique_ptr<vlp::live::FrameSource> OpenSource(const LiveArgs& a) {
 
 void RunLiveCommand(const LiveArgs& a) {
   if (a.duration_s < 0 || !std::isfinite(a.duration_s)) throw vlp::Error("--duration-s", "must be >= 0 seconds");
+#ifdef VLP_HAVE_MAVLINK
+  const vlp::mavlink::SinkOptions mavlink_options = vlp::mavlink::ToSinkOptions(a.mavlink);  // a bad URL: before any work
+#endif
   std::vector<std::string> inputs{a.calib};
   if (!a.flags.frames.empty()) inputs.push_back(a.flags.frames);
   for (const std::string* in : {&a.serial, &a.candump_file, &a.uart_file})
@@ -131,6 +141,15 @@ void RunLiveCommand(const LiveArgs& a) {
   options.joined_mid_stream = source->joins_mid_stream();
   options.max_windows = a.max_windows;
   options.epochs = epochs.get();
+#ifdef VLP_HAVE_MAVLINK
+  std::unique_ptr<vlp::mavlink::MavlinkSink> mavlink;
+  if (!a.mavlink.url.empty()) {
+    vlp::mavlink::SinkOptions sink_options = mavlink_options;
+    if (options.frames) sink_options.pose_axes = options.frames->output.axes;  // --frames: NED poses sent as they are
+    mavlink = std::make_unique<vlp::mavlink::MavlinkSink>(sink_options);
+    options.sinks.push_back(mavlink.get());
+  }
+#endif
   if (map) options.sinks.push_back(map.get());
   vlp::WarningCap warnings(std::cerr, "vlp live: " + source->name());
   vlp::live::LivePipeline pipeline(source->name(), calibration, options, out, warnings);
@@ -149,6 +168,9 @@ void RunLiveCommand(const LiveArgs& a) {
   warnings.Summary();
   std::cerr << "vlp live: stopped: " << vlp::live::StopReasonText(reason) << '\n';
   pipeline.WriteSummary(std::cerr);
+#ifdef VLP_HAVE_MAVLINK
+  if (mavlink) mavlink->WriteSummary(std::cerr);
+#endif
   if (epochs) {
     std::cerr << "vlp live: " << a.sync_chip << " line " << a.sync_line << ": " << epochs->edges_seen()
               << " epoch edges\n";
@@ -199,6 +221,9 @@ const vlp::CommandRegistrar kRegistrar("live", [](CLI::App& app) {
   sub->add_option("--sync-line", args->sync_line,
                   "the firmware's epoch line: stamp each fix with its window's capture time from its edges\n"
                   "(t_host_ns..; without it, from the frames' arrival minus the assumed link latency)");
+#ifdef VLP_HAVE_MAVLINK
+  vlp::mavlink::AddMavlinkOptions(sub, &args->mavlink);
+#endif
   sub->add_option("--http", args->http,
                   "serve the live map (docs/live-map.md) on [ADDR:]PORT, e.g. 8080 or 127.0.0.1:8080\n"
                   "(address 127.0.0.1 unless given; port 0: any free port, its URL on stderr)");
