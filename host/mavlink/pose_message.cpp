@@ -47,7 +47,9 @@ uint64_t CaptureMidpointUsec(const live::CaptureStamp& stamp) {
 
 bool MakePoseMessage(const live::LiveFix& fix, int64_t now_ns, PoseMessage* m, frames::Axes axes) {
   const locate::Fix& f = fix.fix.fix;
-  if (!f.ok) return false;
+  // Only a position to use (ok, excluded:ID): an inconsistent fix's pose is
+  // printed, flagged, in the CSV, but an autopilot takes what it is sent.
+  if (!fix.fix.located()) return false;
   const geometry::Pose<double>& p = f.pose;
   if (!std::isfinite(p.x_mm) || !std::isfinite(p.y_mm) || !std::isfinite(p.z_mm) || !std::isfinite(p.yaw_rad) ||
       !std::isfinite(p.roll_rad) || !std::isfinite(p.pitch_rad))

@@ -103,6 +103,7 @@ TEST(MapEllipse, AxesAndAngleFromTheCovariance) {
 locate::WindowFix Located() {
   locate::WindowFix f{7, 0.07, {}, {5}};
   f.fix.ok = true;
+  f.verdict = locate::Verdict::kOk;
   f.fix.pose = {123.45678, -0.00001, 100, 0.5, 0, 0};
   f.fix.emitters_used = 2;
   f.fix.residual_um = 1.5;
@@ -144,6 +145,7 @@ TEST(MapEvents, FixWithAndWithoutAPosition) {
   EXPECT_NE(event.find("\"rows\":[" + row_json + "]"), std::string::npos) << event << "\n" << row_json;
 
   f.fix.ok = false;
+  f.verdict = locate::Verdict::kNoFix;
   f.fix.error = "no valid emitter, \"really\"";
   f.off_psd.clear();
   event = FixEventData(4, live::LiveFix{f, stamp, line});

@@ -74,6 +74,7 @@ Eigen::Matrix3d Rotation(double yaw, double pitch, double roll) {
 locate::WindowFix Located(const geometry::Pose<double>& pose) {
   locate::WindowFix window{7, 0.07, {}, {}};
   window.fix.ok = true;
+  window.verdict = locate::Verdict::kOk;
   window.fix.pose = pose;
   window.fix.covariance = Eigen::Matrix<double, 6, 6>::Identity();
   return window;
@@ -195,6 +196,7 @@ TEST(PoseMessage, LocatedWindowOnly) {
   EXPECT_EQ(m.time_usec, 5000000u);
   // No position: nothing.
   window.fix.ok = false;
+  window.verdict = locate::Verdict::kNoFix;
   window.fix.error = "no valid emitter in this window";
   EXPECT_FALSE(MakePoseMessage({window, stamp, line}, 42, &m));
 }

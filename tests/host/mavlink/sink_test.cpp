@@ -22,6 +22,7 @@ TEST(MavlinkSink, StuckLinkCountsEveryFix) {
   options.url = ParseLinkUrl(std::string("serial:") + name + ":115200");
   locate::WindowFix window{0, 0.0, {}, {}};
   window.fix.ok = true;
+  window.verdict = locate::Verdict::kOk;
   window.fix.pose = {100, 200, 300, 0.1, 0, 0};
   window.fix.covariance(0, 0) = window.fix.covariance(1, 1) = 1.0;
   live::CaptureStamp stamp;
@@ -36,6 +37,7 @@ TEST(MavlinkSink, StuckLinkCountsEveryFix) {
     for (uint64_t i = 0; i < kFixes; ++i) sink.TakeFix({window, stamp, line});
     locate::WindowFix none = window;
     none.fix.ok = false;
+    none.verdict = locate::Verdict::kNoFix;
     sink.TakeFix({none, stamp, line});
     sink.Finish();
     counts = sink.counts();
