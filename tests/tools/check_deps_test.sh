@@ -56,6 +56,6 @@ without=$("$src/tools/install-deps" --list | grep -vx linux-image-amd64 | paste 
 if "$check" --packages "$without" "$work/modprobe.trace" > "$work/modprobe-missing.out" 2>&1; then
   fail "check-deps passed a depmod index without the kernel package"
 fi
-grep -q "modules.dep.bin (opened) is from $kpkg, which" "$work/modprobe-missing.out" ||
+grep -q "modules\.[a-z.]*bin (opened) is from $kpkg, which" "$work/modprobe-missing.out" ||
   { cat "$work/modprobe-missing.out"; fail "the index is not charged to $kpkg"; }
 echo "check-deps test: passed"

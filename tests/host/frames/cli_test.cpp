@@ -171,10 +171,14 @@ TEST(FramesCli, ABodyAtPitch90LosesItsFixAndAWindowWithoutAPoseIsLeftAlone) {
   setup.mount.pitch_rad = 90 * kRadiansPerDegree;  // sensor pitched 90° on the body, seen level
   WindowFix w{7, 0.7, {}, {}};
   w.fix.ok = true;
+  w.verdict = Verdict::kOk;
   w.fix.quality = 80;
   w.fix.covariance.setIdentity();
   ApplyOutputFrame(setup, &w);
   EXPECT_FALSE(w.fix.ok);
+  EXPECT_EQ(w.verdict, Verdict::kNoFix);
+  EXPECT_EQ(FixStatus(w), "no_fix");
+  EXPECT_NE(w.detail.find("pitch is ±90 deg"), std::string::npos) << w.detail;
   EXPECT_EQ(w.fix.quality, 0);
   EXPECT_NE(w.fix.error.find("pitch is ±90 deg"), std::string::npos) << w.fix.error;
   EXPECT_TRUE(std::isnan(w.fix.pose.x_mm) && std::isnan(w.fix.pose.yaw_rad));

@@ -103,7 +103,7 @@ TEST(MapEllipse, AxesAndAngleFromTheCovariance) {
 locate::WindowFix Located() {
   locate::WindowFix f{7, 0.07, {}, {5}};
   f.fix.ok = true;
-  f.verdict = locate::Verdict::kOk;
+  f.verdict = locate::Verdict::kExcluded;
   f.fix.pose = {123.45678, -0.00001, 100, 0.5, 0, 0};
   f.fix.emitters_used = 2;
   f.fix.residual_um = 1.5;
@@ -129,7 +129,7 @@ TEST(MapEvents, FixWithAndWithoutAPosition) {
   stats.no_fix = 1;
   stats.frames.missing_frames = 2;
   std::string event = FixEventData(3, live::LiveFix{f, stamp, line, &window_rows, &stats});
-  EXPECT_NE(event.find("{\"n\":3,\"window\":7,\"t_s\":0.070000,\"ok\":true,\"status\":\"excluded:5\",\"quality\":80,"
+  EXPECT_NE(event.find("{\"n\":3,\"window\":7,\"t_s\":0.070000,\"ok\":true,\"status\":\"excluded:5\",\"detail\":\"\",\"quality\":80,"
                        "\"x_mm\":123.4568,\"y_mm\":0.0000,"), std::string::npos) << event;
   EXPECT_NE(event.find("\"ellipse95\":{\"major_mm\":4.89549,\"minor_mm\":2.44775,\"angle_deg\":0.000}"),
             std::string::npos) << event;
@@ -147,9 +147,11 @@ TEST(MapEvents, FixWithAndWithoutAPosition) {
   f.fix.ok = false;
   f.verdict = locate::Verdict::kNoFix;
   f.fix.error = "no valid emitter, \"really\"";
+  f.detail = f.fix.error;
   f.off_psd.clear();
   event = FixEventData(4, live::LiveFix{f, stamp, line});
-  EXPECT_NE(event.find("\"ok\":false,\"status\":\"no valid emitter; \\\"really\\\"\","), std::string::npos) << event;
+  EXPECT_NE(event.find("\"ok\":false,\"status\":\"no_fix\",\"detail\":\"no valid emitter, \\\"really\\\"\","),
+            std::string::npos) << event;
   for (const char* field : {"x_mm", "y_mm", "z_mm", "yaw_deg", "sigma_x_mm", "cov_xx_mm2", "ellipse95", "residual_um",
                             "counts"})
     EXPECT_NE(event.find(std::string("\"") + field + "\":null"), std::string::npos) << field << ": " << event;

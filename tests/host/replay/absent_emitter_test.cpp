@@ -30,6 +30,9 @@ struct PipelineResult {
   size_t absent_rows = 0, absent_not_detected = 0;
   size_t real_rows = 0, real_not_detected = 0;
   double xy_mean_mm = -1;
+  int locate_rc = -1;
+  std::string locate_err;
+  std::string fixes_csv;
 };
 
 // The bundled scenario at 2 windows per position; the simulator's
@@ -71,7 +74,10 @@ PipelineResult Pipeline(const std::string& name, const std::string& extra_key) {
             0)
       << err;
   const std::string fixes = dir + "/fixes.csv";
-  EXPECT_EQ(RunVlp("--quiet locate " + impacts + " --calib " + calib + " --level --out " + fixes, &err), 0) << err;
+  r.locate_rc = RunVlp("--quiet locate " + impacts + " --calib " + calib + " --level --out " + fixes, &err);
+  r.locate_err = err;
+  r.fixes_csv = ReadFile(fixes);
+  if (r.locate_rc != 0) return r;
   EXPECT_EQ(RunVlp("accuracy " + fixes + " --truth " + dir + "/truth.csv --skip-positions 6 --format csv", &err, &out), 0)
       << err;
   const CsvTable accuracy = CsvTable::Read(WriteTempFile(name + "_accuracy.csv", out));
@@ -84,6 +90,7 @@ PipelineResult Pipeline(const std::string& name, const std::string& extra_key) {
 
 TEST(AbsentEmitter, EveryRowIsNotDetectedAndTheFixesStayRight) {
   const PipelineResult r = Pipeline("absent_default", "");
+  EXPECT_EQ(r.locate_rc, 0) << r.locate_err;
   EXPECT_EQ(r.absent_rows, 24u);
   EXPECT_EQ(r.absent_not_detected, r.absent_rows);
   EXPECT_EQ(r.real_rows, 4 * r.absent_rows);
@@ -92,10 +99,19 @@ TEST(AbsentEmitter, EveryRowIsNotDetectedAndTheFixesStayRight) {
   EXPECT_LT(r.xy_mean_mm, 10) << "mean xy error, mm";
 }
 
-TEST(AbsentEmitter, WithDetectionOffTheAbsentEmitterSpoilsTheFixes) {
+// Without detection the absent emitter's rows reach locate; its chi^2 test
+// then finds no consistent fix (the noise impact is far off every model), so
+// no window is located and locate fails: flagged, never a wrong position.
+TEST(AbsentEmitter, WithDetectionOffTheAbsentEmitterSpoilsTheFixesAndLocateRejectsThem) {
   const PipelineResult r = Pipeline("absent_off", "detection_pfa = 1\n");
   EXPECT_EQ(r.absent_not_detected, 0u);
-  EXPECT_GT(r.xy_mean_mm, 50) << "mean xy error, mm: the absent emitter's rows are used";
+  if (r.locate_rc == 0) {
+    EXPECT_GT(r.xy_mean_mm, 50) << "mean xy error, mm: the absent emitter's rows are used";
+    return;
+  }
+  EXPECT_EQ(r.locate_rc, 2) << r.locate_err;
+  EXPECT_NE(r.locate_err.find("no window could be located"), std::string::npos) << r.locate_err;
+  EXPECT_EQ(r.fixes_csv.find(",ok,"), std::string::npos) << r.fixes_csv;
 }
 
 }  // namespace

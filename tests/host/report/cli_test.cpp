@@ -77,7 +77,7 @@ TEST(ReportCli, IntegrityFormReads) {
   const std::string out = TempPath("integrity.html");
   std::string err;
   ASSERT_EQ(RunVlp("report " + Args(r, true, true) + " --out " + out, &err), 0) << err;
-  EXPECT_NE(ReadFile(out).find("<tr><td>no_fix</td><td class=\"n\">1</td></tr>"), std::string::npos);
+  EXPECT_NE(ReadFile(out).find("<tr><td>no_fix</td><td class=\"n\">2</td></tr>"), std::string::npos);
 }
 
 TEST(ReportCli, PngDirGetsEachPlotAsADecodablePng) {

@@ -97,8 +97,10 @@ TEST(ReportData, ReadsTodaysFormAndCountsEachStatus) {
 TEST(ReportData, ReadsTheIntegrityFormWithEmptyPoseFields) {
   const auto run = WriteRun("integrity", true);
   const ReportData d = ReadReportData(run.fixes, run.truth, "");
-  EXPECT_EQ(d.status_counts[size_t(StatusKind::kNoFix)], 1u);
-  EXPECT_EQ(d.status_counts[size_t(StatusKind::kOther)], 1u);
+  EXPECT_EQ(d.status_counts[size_t(StatusKind::kNoFix)], 2u);
+  EXPECT_EQ(d.status_counts[size_t(StatusKind::kOther)], 0u);
+  EXPECT_EQ(d.status_counts[size_t(StatusKind::kInconsistent)], 1u);
+  EXPECT_FALSE(d.fixes[5].has_position);
   EXPECT_FALSE(d.fixes[10].has_position);
   EXPECT_EQ(SortedErrors(d).size(), 9u);
   EXPECT_TRUE(d.snr_by_emitter.empty());

@@ -2,10 +2,9 @@
 // A small run for the report tests, written by the project's own writers
 // (locate::FixCsvLine, sim::WriteTruthCsv, rows::ImpactRowWriter): 3 true
 // positions x 4 windows. Window w's fix is off its truth by (w % 4) + 1 mm in
-// x; window 5 has no fix (today's form: nan pose, a reason as status), window
-// 2 is `excluded:3`, window 9 is `inconsistent` with its position, and in
-// the integrity form (`quality`, `detail` columns, empty pose fields)
-// window 10 is `no_fix`.
+// x; windows 5 and 10 have no fix (`no_fix`, empty pose fields; in the older
+// form nan and the reason as status), window 2 is `excluded:3`, window 9 is
+// `inconsistent` with its position.
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -28,34 +27,60 @@ struct RunFiles {
   std::string fixes, truth, impacts;
 };
 
+// The integrity form is what locate::FixCsvLine writes today; the older form
+// (before the integrity statuses: no `quality`/`detail`, nan poses, the
+// reason as status) is derived from it by dropping those two columns.
 inline std::string FixesCsv(bool integrity_form) {
-  std::string csv;
-  std::string header = locate::FixesCsvHeader();
-  if (integrity_form) header.insert(header.size() - 1, ",quality,detail");
-  csv += header;
+  std::vector<std::string> lines{locate::FixesCsvHeader()};
   for (int w = 0; w < kWindows; ++w) {
     locate::WindowFix f{static_cast<uint32_t>(w), w * 0.01, {}, {}};
-    f.fix.ok = w != 5 && w != 10;
+    const bool no_fix = w == 5 || w == 10;
+    f.fix.ok = !no_fix;
     f.fix.pose = {TrueX(w) + (w % 4) + 1, TrueY(w), 100, 0, 0, 0};
     f.fix.emitters_used = 4;
     f.fix.residual_um = 3;
-    if (!f.fix.ok) {
-      f.fix.error = "too few emitters (1)";
-      f.fix.pose = {NAN, NAN, NAN, NAN, NAN, NAN};
+    f.fix.quality = 80;
+    f.verdict = w == 9 ? locate::Verdict::kInconsistent : locate::Verdict::kOk;
+    if (w == 2) {
+      f.off_psd = {3};
+      f.verdict = locate::Verdict::kExcluded;
     }
-    if (w == 2) f.off_psd = {3};
-    std::string line = locate::FixCsvLine(f);
-    if (w == 9) line = line.substr(0, line.rfind(',')) + ",inconsistent\n";
-    if (integrity_form) {
-      if (w == 10) {
-        line = std::to_string(w) + ",0.100000,,,,,,,0,,,,,,no_fix";
-      } else {
-        line.pop_back();
-      }
-      line += w == 10 ? ",0,fewer than 2 emitters\n" : ",80,\n";
+    if (no_fix) {
+      f.verdict = locate::Verdict::kNoFix;
+      f.fix.quality = 0;
+      f.fix.error = f.detail = w == 5 ? "too few emitters (1)" : "fewer than 2 emitters";
     }
-    csv += line;
+    lines.push_back(locate::FixCsvLine(f));
   }
+  if (!integrity_form) {
+    // Drop `quality` and `detail`; a window without a fix: nan pose, its reason as status.
+    const auto split = [](const std::string& line) {
+      std::vector<std::string> fields;
+      std::stringstream in(line.substr(0, line.size() - 1));
+      for (std::string field; std::getline(in, field, ',');) fields.push_back(field);
+      if (!line.empty() && line[line.size() - 2] == ',') fields.emplace_back();
+      return fields;
+    };
+    const std::vector<std::string> header = split(lines[0]);
+    size_t status = 0;
+    while (header[status] != "status") ++status;
+    for (std::string& line : lines) {
+      std::vector<std::string> fields = split(line), kept;
+      const bool without = fields[status] == "no_fix";
+      for (size_t c = 0; c < header.size(); ++c) {
+        if (header[c] == "quality" || header[c] == "detail") continue;
+        std::string v = fields[c];
+        if (without && header[c] == "status") v = "too few emitters (1)";
+        else if (without && v.empty()) v = "nan";
+        kept.push_back(v);
+      }
+      line.clear();
+      for (const std::string& v : kept) line += (line.empty() ? "" : ",") + v;
+      line += "\n";
+    }
+  }
+  std::string csv;
+  for (const std::string& line : lines) csv += line;
   return csv;
 }
 
