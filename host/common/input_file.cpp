@@ -12,13 +12,19 @@
 namespace vlp {
 
 void CheckInputFile(const std::string& path) {
-  // O_NONBLOCK: a FIFO's open does not wait for a writer here.
+  struct stat st;
+  if (::stat(path.c_str(), &st) == 0 && S_ISFIFO(st.st_mode)) {
+    // A FIFO is not opened here: a reader that comes and goes lets a writer's
+    // open return, and its writes then fail (EPIPE) until the real open.
+    if (::access(path.c_str(), R_OK) != 0) throw Error(path, std::string("cannot open: ") + std::strerror(errno));
+    return;
+  }
+  // O_NONBLOCK: a FIFO that appeared since the stat is not waited for here.
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOCTTY);
   if (fd < 0) {
     if (errno == EISDIR) throw Error(path, "is a directory");
     throw Error(path, std::string("cannot open: ") + std::strerror(errno));
   }
-  struct stat st;
   const bool is_dir = ::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode);
   ::close(fd);
   if (is_dir) throw Error(path, "is a directory");
