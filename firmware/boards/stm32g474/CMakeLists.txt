@@ -27,7 +27,7 @@ endforeach()
 set(_report ${CMAKE_CURRENT_SOURCE_DIR}/firmware_report.py)
 set(_report_args --elf $<TARGET_FILE:vlp_firmware> --map ${_map} --size ${CMAKE_SIZE}
     --objects ${CMAKE_BINARY_DIR}/firmware --flash-bytes 524288 --ram-bytes 98304 --stack-bytes 8192
-    --roots ResetContinue DMA1_Channel2_IRQHandler USART2_IRQHandler DefaultHandler
+    --roots ResetContinue DMA1_Channel2_IRQHandler FDCAN1_IT0_IRQHandler USART2_IRQHandler DefaultHandler
     --indirect-targets SendWindow SendCanFrame _GLOBAL__sub_I)
 add_custom_command(TARGET vlp_firmware POST_BUILD
   COMMAND /usr/bin/python3 ${_report} ${_report_args} --out ${CMAKE_CURRENT_BINARY_DIR}/firmware_report.txt
@@ -90,7 +90,7 @@ include(${PROJECT_SOURCE_DIR}/tests/firmware/case_data.cmake)
 set(_vboard_cases
   "iq_three|${vlp_fw_three}|method=iq ${vlp_fw_three_cfg}|same"
   "goertzel_three|${vlp_fw_three}|method=goertzel ${vlp_fw_three_cfg}|same"
-  "iq_eight|${vlp_fw_eight}|method=iq ${vlp_fw_eight_cfg}|overrun"
+  "iq_eight|${vlp_fw_eight}|method=iq ${vlp_fw_eight_cfg}|same"
   "iq_lab|${vlp_fw_lab}|method=iq ${vlp_fw_lab_cfg}|same"
   "goertzel_lab|${vlp_fw_lab}|method=goertzel ${vlp_fw_lab_cfg}|same"
   "iq_odd_window|${vlp_fw_three}|method=iq ${vlp_fw_odd_cfg}|same"

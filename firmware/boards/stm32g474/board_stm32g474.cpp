@@ -11,7 +11,9 @@
 //           interleaves the completed half into the ring's block (the DMA
 //           cannot stride into 8-byte frames) and marks it complete
 //   UART    USART2 (PA2 TX, ST-LINK VCP) 921600 8N1, TX queue drained by TXE
-//   CAN     FDCAN1 (PA11/PA12), 500 kbit/s nominal, 2 Mbit/s data (BRS), FD
+//   CAN     FDCAN1 (PA11/PA12), 500 kbit/s nominal, 2 Mbit/s data (BRS), FD;
+//           a frame queue drained into the 3-deep Tx FIFO by the
+//           transmission-complete interrupt (line 0)
 //   epoch   PA5 (LD2) pulses once per window
 //   wdg     IWDG, 2 s
 //   cycles  DWT CYCCNT (extended to 64 bits)
@@ -41,6 +43,14 @@ constexpr size_t kTxBytes = 4096;
 uint8_t tx[kTxBytes];
 volatile size_t tx_head = 0;  // main loop
 volatile size_t tx_tail = 0;  // USART2 interrupt
+
+// A window's frames come in a burst (up to 4 FD frames with 8 emitters, and
+// the stream config's): more than the Tx FIFO's 3 elements, so they wait
+// here. Only the FDCAN interrupt writes the FIFO (SendCan pends it).
+constexpr size_t kCanQueueFrames = 16;
+protocol::CanFrame can_queue[kCanQueueFrames];
+volatile size_t can_head = 0;  // main loop
+volatile size_t can_tail = 0;  // FDCAN1 interrupt
 
 uint32_t cycles_high = 0, cycles_last = 0;
 
@@ -120,7 +130,39 @@ void StartCan() {
   Reg(can + kFdcanRxgfc) = (2u << 4) | (2u << 2);  // receive nothing: a sender only
   Reg(can + kFdcanTxbc) = 0;                        // Tx FIFO mode
   Reg(can + kFdcanCccr) |= kCccrFdoe | kCccrBrse;
+  // Transmission complete (any of the 3 elements) on interrupt line 0.
+  Reg(can + kFdcanTxbtie) = 7u;
+  Reg(can + kFdcanIe) = kFdcanIeTce;
+  Reg(can + kFdcanIls) = 0;
+  Reg(can + kFdcanIle) = kFdcanIleEint0;
   Reg(can + kFdcanCccr) &= ~kCccrInit;
+  cm::SetIrqPriority(kIrqFdcan1It0, 0x80);
+  cm::EnableIrq(kIrqFdcan1It0);
+}
+
+// Moves queued frames into the Tx FIFO while it has room (interrupt only).
+void FillCanFifo() {
+  size_t t = can_tail;
+  while (t != can_head) {
+    const uint32_t status = Reg(kFdcan1 + kFdcanTxfqs);
+    if (status & kTxfqsFull) break;
+    const protocol::CanFrame& f = can_queue[t];
+    const uint32_t index = (status >> 16) & 3u;
+    volatile uint32_t* element = reinterpret_cast<volatile uint32_t*>(
+        kFdcan1Ram + kFdcanRamTxBuffers + 4 * kFdcanTxElementWords * index);
+    constexpr uint8_t kFdDlc[] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 8, 8, 8, 9, 9, 9, 9, 10, 10, 10, 10, 11, 11, 11, 11, 12};
+    const uint32_t dlc = f.size <= 24 ? kFdDlc[f.size] : f.size <= 32 ? 13 : f.size <= 48 ? 14 : 15;
+    element[0] = (f.id & 0x7FFu) << 18;
+    element[1] = (dlc << 16) | (f.fd ? (1u << 21) | (1u << 20) : 0u);  // FDF, BRS
+    for (size_t w = 0; w < (f.size + 3u) / 4u; ++w) {
+      uint32_t v = 0;
+      memcpy(&v, f.data + 4 * w, 4);
+      element[2 + w] = v;
+    }
+    Reg(kFdcan1 + kFdcanTxbar) = 1u << index;
+    t = (t + 1) % kCanQueueFrames;
+  }
+  can_tail = t;
 }
 
 void EnableAdc(uintptr_t adc, uint32_t channel) {
@@ -228,21 +270,13 @@ bool SendUart(const uint8_t* packet, size_t n) {
 bool HasCan() { return true; }
 
 bool SendCan(const protocol::CanFrame& f) {
-  const uint32_t status = Reg(kFdcan1 + kFdcanTxfqs);
-  if (status & kTxfqsFull) return false;
-  const uint32_t index = (status >> 16) & 3u;
-  volatile uint32_t* element = reinterpret_cast<volatile uint32_t*>(
-      kFdcan1Ram + kFdcanRamTxBuffers + 4 * kFdcanTxElementWords * index);
-  constexpr uint8_t kFdDlc[] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 8, 8, 8, 9, 9, 9, 9, 10, 10, 10, 10, 11, 11, 11, 11, 12};
-  const uint32_t dlc = f.size <= 24 ? kFdDlc[f.size] : f.size <= 32 ? 13 : f.size <= 48 ? 14 : 15;
-  element[0] = (f.id & 0x7FFu) << 18;
-  element[1] = (dlc << 16) | (f.fd ? (1u << 21) | (1u << 20) : 0u);  // FDF, BRS
-  for (size_t w = 0; w < (f.size + 3u) / 4u; ++w) {
-    uint32_t v = 0;
-    memcpy(&v, f.data + 4 * w, 4);
-    element[2 + w] = v;
-  }
-  Reg(kFdcan1 + kFdcanTxbar) = 1u << index;
+  const size_t head = can_head;
+  const size_t next = (head + 1) % kCanQueueFrames;
+  if (next == can_tail) return false;
+  can_queue[head] = f;
+  asm volatile("" ::: "memory");  // the frame before the index the interrupt reads
+  can_head = next;
+  cm::PendIrq(kIrqFdcan1It0);  // the interrupt starts it if the FIFO has room
   return true;
 }
 
@@ -290,6 +324,14 @@ void DMA1_Channel2_IRQHandler() {
   }
   ring->OnBlockComplete();
   block_event = true;
+}
+
+// A transmission completed (or SendCan queued a frame): refill the FIFO.
+void FDCAN1_IT0_IRQHandler() {
+  using namespace vlp::firmware::stm32;
+  using namespace vlp::firmware::board;
+  Reg(kFdcan1 + kFdcanIr) = kFdcanIrTc;  // write 1 to clear
+  FillCanFifo();
 }
 
 void USART2_IRQHandler() {

@@ -72,8 +72,10 @@ inline constexpr uint32_t kUsartIsrTxe = 1u << 7;
 
 // FDCAN1 (PA11 RX / PA12 TX, AF9) and its message RAM (fixed layout on G4)
 inline constexpr uintptr_t kFdcan1 = 0x40006400, kFdcan1Ram = 0x4000A400;
-inline constexpr uintptr_t kFdcanDbtp = 0x00C, kFdcanCccr = 0x018, kFdcanNbtp = 0x01C, kFdcanRxgfc = 0x080,
-                           kFdcanTxbc = 0x0C0, kFdcanTxfqs = 0x0C4, kFdcanTxbar = 0x0CC;
+inline constexpr uintptr_t kFdcanDbtp = 0x00C, kFdcanCccr = 0x018, kFdcanNbtp = 0x01C, kFdcanIr = 0x050,
+                           kFdcanIe = 0x054, kFdcanIls = 0x058, kFdcanIle = 0x05C, kFdcanRxgfc = 0x080,
+                           kFdcanTxbc = 0x0C0, kFdcanTxfqs = 0x0C4, kFdcanTxbar = 0x0CC, kFdcanTxbtie = 0x0DC;
+inline constexpr uint32_t kFdcanIrTc = 1u << 7, kFdcanIeTce = 1u << 7, kFdcanIleEint0 = 1u << 0;
 inline constexpr uint32_t kCccrInit = 1u << 0, kCccrCce = 1u << 1, kCccrFdoe = 1u << 8, kCccrBrse = 1u << 9;
 inline constexpr uint32_t kTxfqsFull = 1u << 21;
 inline constexpr uintptr_t kFdcanRamTxBuffers = 0x278;  // 3 elements of 18 words
@@ -85,6 +87,7 @@ inline constexpr uintptr_t kIwdgKr = 0x00, kIwdgPr = 0x04, kIwdgRlr = 0x08, kIwd
 
 // Interrupt lines
 inline constexpr unsigned kIrqDma1Channel2 = 12;
+inline constexpr unsigned kIrqFdcan1It0 = 21;
 inline constexpr unsigned kIrqUsart2 = 38;
 
 }  // namespace vlp::firmware::stm32

@@ -1,5 +1,6 @@
 // Vector table of the STM32G474 (RM0440: 16 core exceptions + 102 lines).
-// Used lines: 12 DMA1 channel 2 (ADC block events), 38 USART2 (frames out).
+// Used lines: 12 DMA1 channel 2 (ADC block events), 21 FDCAN1 line 0 (CAN
+// frames out), 38 USART2 (frames out).
 #include <stdint.h>
 
 extern "C" {
@@ -7,6 +8,7 @@ extern uint32_t __stack_top;
 void Reset_Handler();
 void DefaultHandler();
 void DMA1_Channel2_IRQHandler();
+void FDCAN1_IT0_IRQHandler();
 void USART2_IRQHandler();
 }
 
@@ -50,7 +52,7 @@ __attribute__((section(".isr_vector"), used)) const Vector kVectorTable[16 + 102
     DefaultHandler,
     DefaultHandler,
     DefaultHandler,
-    DefaultHandler,
+    FDCAN1_IT0_IRQHandler,  // IRQ 21
     DefaultHandler,
     DefaultHandler,
     DefaultHandler,

@@ -98,8 +98,8 @@ class Receiver {
 
   // Everything the DMA ring holds now. Lost and corrupted blocks are counted
   // and their windows flagged. Returns the number of blocks processed.
-  template <size_t kBlockFrames, size_t kBlocks, class Sink>
-  uint32_t Drain(SampleRing<kBlockFrames, kBlocks>& ring, Sink&& sink) {
+  template <size_t kBlockFrames, size_t kBlocks, RingWriter kWriter, class Sink>
+  uint32_t Drain(SampleRing<kBlockFrames, kBlocks, kWriter>& ring, Sink&& sink) {
     uint32_t processed = 0;
     BlockView block;
     while (ring.Claim(block)) {

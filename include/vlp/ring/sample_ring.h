@@ -1,14 +1,19 @@
-// Circular DMA buffer of ADC frames, split into blocks (2 blocks = the DMA's
-// half- and full-transfer interrupts). Single producer (the DMA, whose
-// interrupt calls OnBlockComplete), single consumer (the main loop, which
-// claims and finishes blocks), fixed capacity, no locks.
+// Circular buffer of ADC frames, split into blocks. Single producer (the DMA,
+// or an interrupt that copies a block and calls OnBlockComplete), single
+// consumer (the main loop, which claims and finishes blocks), fixed capacity,
+// no locks.
 //
-// Overrun: real DMA hardware never waits. When a block completes and the block
-// the DMA now starts writing has not been finished by the consumer, that
-// block's data is being overwritten. The consumer learns of it on Claim()
-// (lost blocks are skipped and reported with the next good block) or on
-// Finish() (the block changed while it was being processed). Every lost block
-// is counted; nothing is silent.
+// Overrun: the producer never waits. How long a complete block survives
+// depends on how the producer writes (RingWriter):
+//  - kDmaInPlace: the DMA writes the ring itself (2 blocks = its half- and
+//    full-transfer interrupts); the block after the newest complete one is
+//    being written, so kBlocks - 1 complete blocks survive.
+//  - kCopyAtCompletion: an interrupt copies a whole block into the ring when
+//    it completes (the boards' ADC DMA has its own buffer); nothing is written
+//    between completions, so all kBlocks survive until the next copy.
+// The consumer learns of a lost block on Claim() (skipped and reported with
+// the next good block) or on Finish() (it changed while it was processed).
+// Every lost block is counted; nothing is silent.
 #pragma once
 
 #include <stddef.h>
@@ -27,15 +32,21 @@ struct BlockView {
   uint32_t lost_before = 0;   // blocks overwritten since the previous claim
 };
 
-template <size_t kBlockFrames, size_t kBlocks = 2>
+enum class RingWriter { kDmaInPlace, kCopyAtCompletion };
+
+template <size_t kBlockFrames, size_t kBlocks = 2, RingWriter kWriter = RingWriter::kDmaInPlace>
 class SampleRing {
-  static_assert(kBlocks >= 2, "the DMA needs a block to write while one is read");
+  static_assert(kBlocks >= 2, "the producer needs a block to write while one is read");
   static_assert(kBlockFrames > 0, "empty blocks");
 
  public:
   static constexpr size_t kBlockSize = kBlockFrames;
   static constexpr size_t kBlockCount = kBlocks;
   static constexpr size_t kCapacityFrames = kBlockFrames * kBlocks;
+  static constexpr RingWriter kWriterKind = kWriter;
+  // Complete blocks that survive: the one after them is the next written.
+  static constexpr uint32_t kSurvivingBlocks =
+      kWriter == RingWriter::kDmaInPlace ? uint32_t{kBlocks - 1} : uint32_t{kBlocks};
 
   // The memory the DMA writes circularly (kCapacityFrames frames).
   AdcFrame* buffer() { return buffer_; }
@@ -63,10 +74,9 @@ class SampleRing {
     uint32_t r = read_;
     if (w == r) return false;
     uint32_t lost = 0;
-    // Blocks r .. w-1 are complete; block w is being written. With kBlocks
-    // slots, a complete block survives only while w - r <= kBlocks - 1.
-    if (w - r > kBlocks - 1) {
-      lost = (w - r) - (kBlocks - 1);
+    // Blocks r .. w-1 are complete; a block survives while w - r <= kSurvivingBlocks.
+    if (w - r > kSurvivingBlocks) {
+      lost = (w - r) - kSurvivingBlocks;
       r += lost;
       overruns_ += lost;
     }
@@ -83,7 +93,7 @@ class SampleRing {
   bool Finish(const BlockView& view) {
     const uint32_t w = written_.load(std::memory_order_acquire);
     read_ = view.sequence + 1;
-    if (w - view.sequence > kBlocks - 1) {
+    if (w - view.sequence > kSurvivingBlocks) {
       ++overruns_;
       ++corrupted_;
       return false;
@@ -93,7 +103,7 @@ class SampleRing {
 
   // True while the DMA has not reached the claimed block again.
   bool Intact(const BlockView& view) const {
-    return written_.load(std::memory_order_acquire) - view.sequence <= kBlocks - 1;
+    return written_.load(std::memory_order_acquire) - view.sequence <= kSurvivingBlocks;
   }
 
   // Complete blocks waiting for the consumer (may exceed what survives).

@@ -75,6 +75,51 @@ TEST(SampleRing, BlockOverwrittenWhileProcessedIsReported) {
   EXPECT_TRUE(ring.Finish(view));
 }
 
+// A producer that copies whole blocks at completion (the boards' interrupts)
+// leaves both blocks intact until the next copy: the verdicts follow the data.
+using CopyRing = SampleRing<4, 2, RingWriter::kCopyAtCompletion>;
+
+void Copy(CopyRing& ring, int16_t value) {
+  AdcFrame* block = ring.ProducerBlock();
+  for (size_t i = 0; i < CopyRing::kBlockSize; ++i) block[i].ch[0] = value;
+  ring.OnBlockComplete();
+}
+
+TEST(SampleRing, CopiedBlockSurvivesOneMoreCompletion) {
+  CopyRing ring;
+  BlockView view;
+  Copy(ring, 7);
+  ASSERT_TRUE(ring.Claim(view));
+  Copy(ring, 8);  // into the other block: ours is untouched
+  EXPECT_TRUE(ring.Intact(view));
+  EXPECT_EQ(view.frames[0].ch[0], 7);
+  EXPECT_TRUE(ring.Finish(view));
+  ASSERT_TRUE(ring.Claim(view));
+  EXPECT_EQ(view.frames[0].ch[0], 8);
+  Copy(ring, 9);
+  Copy(ring, 10);  // the second copy lands on the block being processed
+  EXPECT_EQ(view.frames[0].ch[0], 10);
+  EXPECT_FALSE(ring.Intact(view));
+  EXPECT_FALSE(ring.Finish(view));
+  EXPECT_EQ(ring.corrupted(), 1u);
+}
+
+TEST(SampleRing, CopiedRingKeepsTheNewestTwoWhenLapped) {
+  CopyRing ring;
+  BlockView view;
+  for (int16_t i = 0; i < 5; ++i) Copy(ring, i);
+  ASSERT_TRUE(ring.Claim(view));
+  EXPECT_EQ(view.lost_before, 3u);
+  EXPECT_EQ(view.sequence, 3u);
+  EXPECT_EQ(view.frames[0].ch[0], 3);
+  EXPECT_TRUE(ring.Finish(view));
+  ASSERT_TRUE(ring.Claim(view));
+  EXPECT_EQ(view.lost_before, 0u);
+  EXPECT_EQ(view.frames[0].ch[0], 4);
+  EXPECT_TRUE(ring.Finish(view));
+  EXPECT_EQ(ring.overruns(), 3u);
+}
+
 TEST(SampleRing, SequenceWrapsAt32Bits) {
   SampleRing<2, 4> ring;
   BlockView view;

@@ -390,7 +390,7 @@ class Core:
         self.wfi_resume = address + 2
         self.sleeping = True
         # The longest stretch awake (to the slice start: +-MAX_SLICE): the
-        # receiver loop's burst, which the ring's spare block must cover.
+        # receiver loop's burst (a window's end, and the blocks it delays).
         if self.awake_since is not None:  # not the boot, up to the first sleep
             self.longest_awake = max(self.longest_awake, self.cycles - self.awake_since)
         uc.reg_write(R.UC_ARM_REG_PC, IDLE_LOOP | 1)

@@ -63,9 +63,9 @@ def main():
         same = bool(fw) and all(fw_case.same_fields(x, ref_by_key[fw_case.key(x)]) for x in fw)
         results.append((int(fs), overruns, same, len(fw), rep["busy_fraction"], rep.get("busy_cycles_per_sample"),
                         rep["longest_awake_cycles"]))
-    print("fs (S/s)   overruns  rows  equal-to-replay  busy   busy cycles/sample  longest burst (cycles)  spare block (cycles)")
+    print("fs (S/s)   overruns  rows  equal-to-replay  busy   busy cycles/sample  longest burst (cycles)  block period (cycles)")
     for fs, ov, same, n, busy, per, burst in sorted(results):
-        print("%9d  %8d  %4d  %15s  %4.0f%%  %18s  %22d  %20d" % (fs, ov, n, same, 100 * busy,
+        print("%9d  %8d  %4d  %15s  %4.0f%%  %18s  %22d  %21d" % (fs, ov, n, same, 100 * busy,
               "%.1f" % per if per else "-", burst, 512 * 170000000 // fs))
     clean = [r for r in results if r[1] == 0]
     if not clean:

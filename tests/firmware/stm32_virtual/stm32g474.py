@@ -59,6 +59,10 @@ ADC_SAMPLE_CYCLES = [2.5, 6.5, 12.5, 24.5, 47.5, 92.5, 247.5, 640.5]
 ADC_RES_BITS = [12, 10, 8, 6]
 ADC_PAIRS = {"ADC12_Common": ("ADC1", "ADC2"), "ADC345_Common": ("ADC3", "ADC4")}
 FDCAN_RAM, FDCAN_RAM_BYTES = 0x4000A400, 0x350   # per instance, FDCAN1 first
+# FDCAN IR bits by ILS group (RM0440 FDCAN_ILS): RXFIFO0, RXFIFO1, SMSG (HPM,
+# TC, TCF), TFERR (TFE, TEFN, TEFF, TEFL), MISC (TSW, MRAF, TOO), BERR (ELO,
+# EP), PERR (EW, BO, WDI, PEA, PED, ARA).
+FDCAN_ILS_GROUPS = (0x7, 0x38, 0x1C0, 0x1E00, 0xE000, 0x30000, 0xFC0000)
 FDCAN_TX_BUFFERS, FDCAN_TX_ELEMENT = 0x278, 18 * 4
 FD_DLC_BYTES = [0, 1, 2, 3, 4, 5, 6, 7, 8, 12, 16, 20, 24, 32, 48, 64]
 MMIO_RANGES = [(0x40000000, 0x30000), (0x48000000, 0x2000), (0x50000000, 0x1000)]
@@ -716,6 +720,9 @@ class Board:
         if name == "TXBAR":
             self.fdcan_request(value & 7)
             return
+        if name == "IR":  # flags: write 1 to clear
+            self.regs[reg.address] &= ~value
+            return
         self.store(reg, value)
 
     w_FDCAN1 = w_FDCAN
@@ -863,8 +870,14 @@ class Board:
             self.uart_shift_end = None
             self.uart_move()
         while self.can_queue and self.can_queue[0][0] <= now:
-            end, _, (ident, fdf, brs, data) = self.can_queue.pop(0)
+            end, index, (ident, fdf, brs, data) = self.can_queue.pop(0)
             self.can_frames.append((self.seconds(end), ident, fdf, brs, data))
+            # IR.TC for an element whose TXBTIE bit is set; IR.TFE once the FIFO is empty.
+            ir = self.reg("FDCAN1", "IR")
+            flags = (1 << 7) if self.get("FDCAN1", "TXBTIE", "TIE") >> index & 1 else 0
+            if not self.can_queue:
+                flags |= 1 << 9
+            self.regs[ir.address] |= flags
         d = self.iwdg_deadline()
         if d is not None and now >= d:
             self.watchdog_reset_at = self.seconds(d)
@@ -896,6 +909,18 @@ class Board:
             self.core.raise_irq(irq["USART2"])
         else:
             self.core.pending.discard(16 + irq["USART2"])
+        # FDCAN1: IR & IE, each flag on the line its ILS group selects, gated
+        # by ILE (RM0440 FDCAN interrupt management). A line's pending bit set
+        # by software (NVIC ISPR) stays: the level only adds to it.
+        active = self.get("FDCAN1", "IR") & self.get("FDCAN1", "IE")
+        ils, ile = self.get("FDCAN1", "ILS"), self.get("FDCAN1", "ILE")
+        lines = [0, 0]
+        for group, bits in enumerate(FDCAN_ILS_GROUPS):
+            if active & bits:
+                lines[ils >> group & 1] = 1
+        for line in (0, 1):
+            if lines[line] and ile >> line & 1:
+                self.core.raise_irq(irq["FDCAN1_IT%d" % line])
 
     # -- report ------------------------------------------------------------------
     def report(self):
