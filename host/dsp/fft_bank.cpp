@@ -63,6 +63,8 @@ void FftBank::EmitWindow(const HostWindowSink& sink) {
                          : std::abs(z[k][c]);
     }
     e.amplitude = std::abs(total) * scale;
+    // A rectangular window: G = 1/N, where the bin is complex (not at Nyquist).
+    e.detection_gain = bins_[k] == n / 2 && n % 2 == 0 ? 0.0 : 1.0 / n;
   }
   stats_.Finish(n, &w);
   sink(w);

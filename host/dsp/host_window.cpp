@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "vlp/impact/detection.h"
 #include "vlp/reference/impact_reference.h"
 
 namespace vlp::dsp {
@@ -16,7 +17,8 @@ HostWindow StartHostWindow(const HostBankConfig& config, uint64_t window_index) 
   return w;
 }
 
-HostMeasurement MeasureEmitter(const HostWindow& w, size_t k, double length_x_mm, double length_y_mm) {
+HostMeasurement MeasureEmitter(const HostWindow& w, size_t k, double length_x_mm, double length_y_mm,
+                               double noise_multiple) {
   HostMeasurement m;
   const double* i = w.emitter[k].current;
   const double sum = i[kX1] + i[kX2] + i[kY1] + i[kY2];
@@ -39,6 +41,19 @@ HostMeasurement MeasureEmitter(const HostWindow& w, size_t k, double length_x_mm
   const double noise = std::fmax(variance - tones, kChannels / 12.0);
   const double signal = tone_power(k);
   m.snr_db = signal > 0 ? 10 * std::log10(signal / noise) : -99.99;
+  const double gain = w.emitter[k].detection_gain;
+  if (noise_multiple > 0 && gain > 0 && w.window_samples >= 2) {
+    // The core's model and floors (impact/detection.h): the residual over what
+    // the mean and the K tone estimates remove of white noise, floored at 1e-3
+    // of the tones' power and at the quantisation noise.
+    double removed = 1.0 / w.window_samples;
+    for (size_t j = 0; j < w.num_emitters; ++j) removed += 2 * w.emitter[j].detection_gain;
+    double white = (variance - tones) / std::fmax(1 - removed, 0.125);
+    if (!(white >= impact::kNoiseFloorOfTones * tones)) white = impact::kNoiseFloorOfTones * tones;
+    white = std::fmax(white, kChannels / 12.0);
+    const double multiple = std::fmax(noise_multiple, impact::kBelowNoiseMultipleQ16 / 65536.0);
+    m.detection_threshold = std::sqrt(2 * white * gain * multiple);
+  }
   return m;
 }
 

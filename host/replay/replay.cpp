@@ -98,7 +98,8 @@ class HostMethod : public Method {
       ++summary_.windows;
       for (size_t k = 0; k < w.num_emitters; ++k) {
         const dsp::HostEmitterWindow& e = w.emitter[k];
-        const dsp::HostMeasurement m = dsp::MeasureEmitter(w, k, file_.length_x_mm, file_.length_y_mm);
+        const dsp::HostMeasurement m = dsp::MeasureEmitter(w, k, file_.length_x_mm, file_.length_y_mm,
+                                                           rc_.detection_multiple_q16 / 65536.0);
         // Quantized to the receiver's integer units (docs/impact-rows.md says what that keeps).
         rows::ImpactRow r;
         r.window = static_cast<uint32_t>(w.window_index);
@@ -116,6 +117,7 @@ class HostMethod : public Method {
         if (!m.valid) flags |= kFlagInvalid;
         if (m.off_psd) flags |= kFlagOffPsd;
         if (e.amplitude * 256 < rc_.min_amplitude_q8 || m.snr_db * 100 < rc_.min_snr_cb) flags |= kFlagLowSignal;
+        if (e.amplitude < m.detection_threshold) flags |= kFlagNotDetected;
         r.flags = flags;
         r.clipped_samples = static_cast<uint32_t>(w.clipped_samples);
         out_.Write(r);

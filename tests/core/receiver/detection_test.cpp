@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "support/demod_test_util.h"
+#include "support/gaussian_noise.h"
 #include "vlp/demod/goertzel_bank.h"
 #include "vlp/demod/iq_demodulator_bank.h"
 #include "vlp/demod/window_taper.h"
@@ -29,49 +30,6 @@ constexpr uint32_t kWindow = 1000;  // 1 kHz bins: the emitters sit on bins, no 
 constexpr uint16_t kTaperPermille = 100;  // the schema's default
 constexpr double kNoiseRms = 50;          // LSB per anode: far above the ADC's step, far below its rails
 const std::vector<double> kFrequencies = {50000, 60000, 70000, 80000, 90000, 100000, 110000, 120000};
-
-// xoshiro256** and Box-Muller: fast enough for 10^8 normals.
-class Gaussian {
- public:
-  explicit Gaussian(uint64_t seed) {
-    for (auto& s : s_) {
-      seed += 0x9E3779B97F4A7C15ull;
-      uint64_t z = seed;
-      z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-      z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-      s = z ^ (z >> 31);
-    }
-  }
-  double Next() {
-    if (have_) {
-      have_ = false;
-      return spare_;
-    }
-    const double u1 = (static_cast<double>(Bits() >> 11) + 0.5) * 0x1p-53;
-    const double u2 = static_cast<double>(Bits() >> 11) * 0x1p-53;
-    const double r = std::sqrt(-2 * std::log(u1));
-    spare_ = r * std::sin(2 * M_PI * u2);
-    have_ = true;
-    return r * std::cos(2 * M_PI * u2);
-  }
-
- private:
-  static uint64_t Rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-  uint64_t Bits() {
-    const uint64_t result = Rotl(s_[1] * 5, 7) * 9;
-    const uint64_t t = s_[1] << 17;
-    s_[2] ^= s_[0];
-    s_[3] ^= s_[1];
-    s_[1] ^= s_[2];
-    s_[0] ^= s_[3];
-    s_[2] ^= t;
-    s_[3] = Rotl(s_[3], 45);
-    return result;
-  }
-  uint64_t s_[4];
-  double spare_ = 0;
-  bool have_ = false;
-};
 
 // G = sum w^2 / (sum w)^2 of a full window, from the taper's own weights.
 double TaperGain() {
@@ -108,7 +66,7 @@ struct Counts {
 template <class Bank>
 Counts Run(uint64_t pfa_units, uint64_t windows, double tone_amplitude, uint64_t seed) {
   auto rx = std::make_unique<Receiver<Bank>>(Config(pfa_units));
-  Gaussian g(seed);
+  test_support::Gaussian g(seed);
   Counts counts;
   double sum_sq = 0;
   constexpr uint64_t kBatch = 64;

@@ -36,9 +36,10 @@ struct PipelineResult {
 };
 
 // The bundled scenario at 2 windows per position; the simulator's
-// receiver.toml gains emitter 5 at 130 kHz (and `extra_key` at the top), the
-// site file a lamp 5 at the ceiling's centre.
-PipelineResult Pipeline(const std::string& name, const std::string& extra_key) {
+// receiver.toml gains emitter 5 at 130 kHz (and `extra_key` at the top; its
+// method becomes `method` if given), the site file a lamp 5 at the ceiling's
+// centre.
+PipelineResult Pipeline(const std::string& name, const std::string& extra_key, const std::string& method = "") {
   const std::string dir = TempPath(name);
   std::string text = ReadFile(std::string(VLP_SOURCE_DIR) + "/scenarios/default.toml");
   text = std::regex_replace(text, std::regex("windows = 10"), "windows = 2");
@@ -46,7 +47,11 @@ PipelineResult Pipeline(const std::string& name, const std::string& extra_key) {
   std::string err, out;
   PipelineResult r;
   EXPECT_EQ(RunVlp("--quiet simulate " + scenario + " --out-dir " + dir, &err), 0) << err;
-  const std::string receiver = ReadFile(dir + "/receiver.toml");
+  std::string receiver = ReadFile(dir + "/receiver.toml");
+  if (!method.empty()) {
+    EXPECT_TRUE(std::regex_search(receiver, std::regex("method = \"iq\"\n"))) << receiver;
+    receiver = std::regex_replace(receiver, std::regex("method = \"iq\"\n"), "method = \"" + method + "\"\n");
+  }
   EXPECT_NE(receiver.find("[[emitter]]"), std::string::npos) << receiver;
   // [[emitter]] tables come last in the writer's file: one more appended, a
   // top-level key put first.
@@ -94,6 +99,18 @@ TEST(AbsentEmitter, EveryRowIsNotDetectedAndTheFixesStayRight) {
   EXPECT_EQ(r.absent_rows, 24u);
   EXPECT_EQ(r.absent_not_detected, r.absent_rows);
   EXPECT_EQ(r.real_rows, 4 * r.absent_rows);
+  EXPECT_EQ(r.real_not_detected, 0u);
+  EXPECT_GE(r.xy_mean_mm, 0);
+  EXPECT_LT(r.xy_mean_mm, 10) << "mean xy error, mm";
+}
+
+// The host's FFT method applies the same test (a rectangular window's
+// Rayleigh model, docs/fixed-point.md "Detection").
+TEST(AbsentEmitter, TheFftMethodFlagsItToo) {
+  const PipelineResult r = Pipeline("absent_fft", "", "fft");
+  EXPECT_EQ(r.locate_rc, 0) << r.locate_err;
+  EXPECT_EQ(r.absent_rows, 24u);
+  EXPECT_EQ(r.absent_not_detected, r.absent_rows);
   EXPECT_EQ(r.real_not_detected, 0u);
   EXPECT_GE(r.xy_mean_mm, 0);
   EXPECT_LT(r.xy_mean_mm, 10) << "mean xy error, mm";

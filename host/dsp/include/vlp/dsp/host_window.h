@@ -37,6 +37,10 @@ struct HostEmitterWindow {
   double current[kChannels] = {};
   double channel_amplitude[kChannels] = {};  // peak, LSB
   double amplitude = 0;                      // peak of the four channels' sum, LSB
+  // G = sum w^2 / (sum w)^2 of the estimate behind `amplitude` where, with no
+  // emitter, it is Rayleigh with sigma_A^2 = 2 sigma^2 G (docs/fixed-point.md,
+  // "Detection"); 0 where the method has no such model (no detection test).
+  double detection_gain = 0;
 };
 
 struct HostWindow {
@@ -62,10 +66,16 @@ struct HostMeasurement {
   double x_mm = 0;
   double y_mm = 0;
   double snr_db = 0;
+  // LSB: an amplitude below it is not detected; 0 when there is no test
+  // (noise_multiple 0, or the method's detection_gain 0).
+  double detection_threshold = 0;
 };
 
-// Eqs. (1)-(2) on four currents; SNR as impact::SnrCentiDb in double.
-HostMeasurement MeasureEmitter(const HostWindow& w, size_t k, double length_x_mm, double length_y_mm);
+// Eqs. (1)-(2) on four currents; SNR as impact::SnrCentiDb in double; the
+// detection threshold as impact::DetectionThresholdQ8 in double, for
+// noise_multiple = -2 ln P_fa (0: off).
+HostMeasurement MeasureEmitter(const HostWindow& w, size_t k, double length_x_mm, double length_y_mm,
+                               double noise_multiple = 0);
 
 // Per-channel window sum, sum of squares and clip count (streamed).
 class WindowStatistics {
