@@ -1,5 +1,6 @@
 #include "vlp/calib/calibration_file.h"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -37,6 +38,25 @@ std::string TomlId(const std::string& id) {
   return quoted + "\"";
 }
 
+}  // namespace
+
+namespace {
+// Receiver parameters of the covariance, in file units.
+const char* const kReceiverCovarianceParameters[] = {"f_mm",     "cx_mm",    "cy_mm",    "k1_per_mm2",
+                                                      "k2_per_mm4", "alpha_deg", "beta_deg", "gamma_deg"};
+
+bool IsCovarianceParameter(const Calibration& c, const std::string& name) {
+  for (const char* p : kReceiverCovarianceParameters)
+    if (name == p) return true;
+  if (name == "emitters.z_mm") return true;
+  const std::string prefix = "emitter.";
+  if (name.compare(0, prefix.size(), prefix) != 0) return false;
+  const size_t dot = name.rfind('.');
+  if (dot <= prefix.size()) return false;
+  const std::string coordinate = name.substr(dot + 1);
+  return (coordinate == "x_mm" || coordinate == "y_mm" || coordinate == "z_mm") &&
+         c.FindEmitter(name.substr(prefix.size(), dot - prefix.size())) != nullptr;
+}
 }  // namespace
 
 const EmitterPosition* Calibration::FindEmitter(const std::string& id) const {
@@ -102,6 +122,30 @@ Calibration ReadCalibration(const TomlDocument& doc) {
     if (auto w = fit->OptionalStrings("warnings")) c.warnings = std::move(*w);
     fit->Finish();
   }
+  if (const auto cov = root.OptionalTable("covariance")) {
+    auto names = cov->OptionalStrings("parameters");
+    if (!names || names->empty()) cov->Fail("parameters", "missing or empty (the matrix's row names)");
+    for (size_t i = 0; i < names->size(); ++i) {
+      const std::string& n = (*names)[i];
+      if (!IsCovarianceParameter(c, n)) cov->Fail("parameters", "'" + n + "' is not a calibrated parameter of this file");
+      for (size_t j = 0; j < i; ++j)
+        if ((*names)[j] == n) cov->Fail("parameters", "'" + n + "' appears twice");
+    }
+    const size_t m = names->size();
+    const std::vector<std::vector<double>> rows = cov->NumberRows("matrix", m);
+    if (rows.size() != m) cov->Fail("matrix", std::to_string(rows.size()) + " rows for " + std::to_string(m) + " parameters");
+    for (size_t i = 0; i < m; ++i) {
+      if (!(rows[i][i] >= 0)) cov->Fail("matrix", "diagonal entry " + std::to_string(i + 1) + " is negative");
+      for (size_t j = 0; j < m; ++j) {
+        if (!std::isfinite(rows[i][j])) cov->Fail("matrix", "an entry is not finite");
+        if (std::abs(rows[i][j] - rows[j][i]) > 1e-9 * std::sqrt(rows[i][i] * rows[j][j]) + 1e-300)
+          cov->Fail("matrix", "not symmetric (row " + std::to_string(i + 1) + ", column " + std::to_string(j + 1) + ")");
+        c.covariance.push_back(rows[i][j]);
+      }
+    }
+    c.covariance_parameters = std::move(*names);
+    cov->Finish();
+  }
   root.Finish();
   return c;
 }
@@ -151,6 +195,18 @@ void WriteCalibration(std::ostream& out, const Calibration& c, const char* writt
     out << (i ? ", " : "") << "\"" << w << "\"";
   }
   out << "]\n";
+  const size_t m = c.covariance_parameters.size();
+  if (m > 0 && c.covariance.size() == m * m) {
+    out << "\n[covariance]\n# The parameters' joint covariance (file units), row-major over `parameters`.\nparameters = [";
+    for (size_t i = 0; i < m; ++i) out << (i ? ", " : "") << "\"" << c.covariance_parameters[i] << "\"";
+    out << "]\nmatrix = [\n";
+    for (size_t i = 0; i < m; ++i) {
+      out << "  [";
+      for (size_t j = 0; j < m; ++j) out << (j ? ", " : "") << Num(c.covariance[i * m + j]);
+      out << "],\n";
+    }
+    out << "]\n";
+  }
 }
 
 }  // namespace vlp::calib

@@ -411,6 +411,47 @@ void AddCovariance(const Site& site, ParameterBlocks* p, ceres::Problem* problem
     }
     c->emitters.push_back(e);
   }
+  // The joint covariance of every estimated parameter (file units), for
+  // locate: its cross terms matter (a common shift of the emitters and a
+  // misalignment nearly cancel in a fix, not in their sigmas).
+  struct Column {
+    const double* block;
+    int size;
+    std::vector<std::string> names;
+    double scale;  // internal unit -> file unit
+  };
+  std::vector<Column> columns = {{p->lens, 4, {"f_mm", "cx_mm", "cy_mm", "k1_per_mm2"}, 1.0},
+                                 {p->mis, 3, {"alpha_deg", "beta_deg", "gamma_deg"}, kDegreesPerRadian}};
+  if (site.fit_k2) columns.push_back({p->k2, 1, {"k2_per_mm4"}, 1.0});
+  if (!site.fix_emitters) {
+    for (auto& [id, b] : p->emitters) columns.push_back({b.xy, 2, {"emitter." + id + ".x_mm", "emitter." + id + ".y_mm"}, 1.0});
+    if (site.common_emitter_height) columns.push_back({p->common_z, 1, {"emitters.z_mm"}, 1.0});
+    else
+      for (auto& [id, b] : p->emitters) columns.push_back({b.z, 1, {"emitter." + id + ".z_mm"}, 1.0});
+  }
+  std::vector<std::pair<const double*, const double*>> pairs;
+  for (size_t i = 0; i < columns.size(); ++i)
+    for (size_t j = i; j < columns.size(); ++j) pairs.push_back({columns[i].block, columns[j].block});
+  ceres::Covariance joint(copt);
+  if (!joint.Compute(pairs, problem)) return;  // the blocks' own covariances above succeeded: keep the sigmas
+  std::vector<const double*> blocks_in_order;
+  std::vector<double> scale;
+  for (const Column& col : columns) {
+    blocks_in_order.push_back(col.block);
+    for (const std::string& n : col.names) {
+      c->covariance_parameters.push_back(n);
+      scale.push_back(col.scale);
+    }
+  }
+  const size_t m = scale.size();
+  c->covariance.assign(m * m, 0.0);
+  if (!joint.GetCovarianceMatrix(blocks_in_order, c->covariance.data())) {
+    c->covariance_parameters.clear();
+    c->covariance.clear();
+    return;
+  }
+  for (size_t i = 0; i < m; ++i)
+    for (size_t j = 0; j < m; ++j) c->covariance[i * m + j] *= scale[i] * scale[j];
 }
 
 }  // namespace

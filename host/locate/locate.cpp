@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <utility>
+#include <vector>
 
 #include "vlp/locate/impact_noise.h"
 
@@ -85,6 +86,72 @@ void StoreCovariance(const Eigen::Matrix<double, P, P>& cov, Fix* fix) {
     for (int j = 0; j < P; ++j) fix->covariance(kIndex[layout][i], kIndex[layout][j]) = cov(i, j);
 }
 
+// The calibration's share of a fix's covariance: each calibrated parameter
+// moved by h (its 1-sigma) changes the whitened residuals by h g_k (a
+// central difference at the solution x), which moves the least-squares
+// solution by -(J^T J)^-1 J^T g_k h; with G = [g_k] and C the calibration's
+// covariance, the fix's share is A C A^T, A = (J^T J)^-1 J^T G (first order,
+// as ceres::Covariance is).
+template <int R, int P>
+Eigen::Matrix<double, P, P> CalibrationCovariance(const ReceiverModel& model, const EmitterObservation* obs, int n,
+                                                  double fixed_z, double fixed_yaw,
+                                                  const Eigen::Matrix<double, P, 1>& x,
+                                                  const Eigen::Matrix<double, R, P>& jacobian,
+                                                  const Eigen::Matrix<double, P, P>& cov) {
+  using Parameter = CalibrationUncertainty::Parameter;
+  const CalibrationUncertainty* u = model.calibration.get();
+  if (u == nullptr || u->parameter.empty()) return Eigen::Matrix<double, P, P>::Zero();
+  const int m = static_cast<int>(u->parameter.size());
+  // The parameters this fix depends on: the receiver's, and its emitters' coordinates.
+  std::vector<int> used;
+  for (int k = 0; k < m; ++k) {
+    bool in = u->parameter[k] != Parameter::kEmitterCoordinate;
+    for (int i = 0; i < n && !in; ++i)
+      for (int d = 0; d < 3; ++d) in = in || obs[i].calibrated[d] == k;
+    if (in && u->covariance(k, k) > 0) used.push_back(k);
+  }
+  if (used.empty()) return Eigen::Matrix<double, P, P>::Zero();
+  Eigen::Matrix<double, R, Eigen::Dynamic> g(2 * n, static_cast<int>(used.size()));
+  std::vector<EmitterObservation> moved;
+  Eigen::Matrix<double, R, 1> plus(2 * n), minus(2 * n);
+  for (size_t column = 0; column < used.size(); ++column) {
+    const int k = used[column];
+    const double h = std::sqrt(u->covariance(k, k));
+    for (const double sign : {1.0, -1.0}) {
+      ReceiverModel perturbed = model;
+      moved.assign(obs, obs + n);
+      const double step = sign * h;
+      switch (u->parameter[k]) {
+        case Parameter::kF: perturbed.intrinsics.f_mm += step; break;
+        case Parameter::kCx: perturbed.intrinsics.cx_mm += step; break;
+        case Parameter::kCy: perturbed.intrinsics.cy_mm += step; break;
+        case Parameter::kK1: perturbed.intrinsics.k1 += step; break;
+        case Parameter::kK2: perturbed.intrinsics.k2 += step; break;
+        case Parameter::kAlpha: perturbed.misalignment.alpha_rad += step; break;
+        case Parameter::kBeta: perturbed.misalignment.beta_rad += step; break;
+        case Parameter::kGamma: perturbed.misalignment.gamma_rad += step; break;
+        case Parameter::kEmitterCoordinate:
+          for (auto& o : moved)
+            for (int d = 0; d < 3; ++d)
+              if (o.calibrated[d] == k) o.emitter_mm[d] += step;
+          break;
+      }
+      std::string why;
+      for (auto& o : moved)
+        if (!Prepare(perturbed, &o, &why)) return Eigen::Matrix<double, P, P>::Zero();
+      const PoseResidual<R, P> functor(perturbed, moved.data(), n, fixed_z, fixed_yaw);
+      Eigen::Matrix<double, R, 1>& r = sign > 0 ? plus : minus;
+      if (!functor(x.data(), r.data()) || !r.allFinite()) return Eigen::Matrix<double, P, P>::Zero();
+    }
+    g.col(static_cast<int>(column)) = (plus - minus) / (2 * h);
+  }
+  Eigen::MatrixXd c(used.size(), used.size());
+  for (size_t a = 0; a < used.size(); ++a)
+    for (size_t b = 0; b < used.size(); ++b) c(a, b) = u->covariance(used[a], used[b]);
+  const Eigen::Matrix<double, P, Eigen::Dynamic> a = cov * (jacobian.transpose() * g);
+  return a * c * a.transpose();
+}
+
 template <int R, int P>
 Fix Refine(const ReceiverModel& model, const EmitterObservation* obs, int n, double fixed_z,
            double fixed_yaw, Eigen::Matrix<double, P, 1> x) {
@@ -130,7 +197,7 @@ Fix Refine(const ReceiverModel& model, const EmitterObservation* obs, int n, dou
     return Failure("geometry is degenerate (pose not observable from these emitters)", n);
   }
   const Eigen::Matrix<double, P, P> cov = jtj.inverse();
-  StoreCovariance<P>(cov, &fix);
+  StoreCovariance<P>(cov + CalibrationCovariance<R, P>(model, obs, n, fixed_z, fixed_yaw, x, jacobian, cov), &fix);
   // HDOP: the same Jacobian with each impact's noise 1 mm across its ray at
   // the emitter (f / distance on the PSD): rows (distance / f) W^-1 J_w.
   Eigen::Matrix<double, R, P> geometric(2 * n, P);

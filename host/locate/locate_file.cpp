@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <set>
 #include <utility>
 
@@ -19,8 +20,45 @@ ReceiverModel ModelFromCalibration(const calib::Calibration& c) {
   model.intrinsics = c.intrinsics;
   model.misalignment = c.misalignment;
   model.impact_sigma_mm = c.impact_sigma_mm;
+  const size_t m = c.covariance_parameters.size();
+  if (m > 0 && c.covariance.size() == m * m) {
+    using Parameter = CalibrationUncertainty::Parameter;
+    auto u = std::make_shared<CalibrationUncertainty>();
+    std::vector<double> scale;  // file unit -> model unit
+    for (const std::string& name : c.covariance_parameters) {
+      static const std::pair<const char*, Parameter> kReceiver[] = {
+          {"f_mm", Parameter::kF},         {"cx_mm", Parameter::kCx},       {"cy_mm", Parameter::kCy},
+          {"k1_per_mm2", Parameter::kK1},  {"k2_per_mm4", Parameter::kK2},  {"alpha_deg", Parameter::kAlpha},
+          {"beta_deg", Parameter::kBeta},  {"gamma_deg", Parameter::kGamma}};
+      Parameter kind = Parameter::kEmitterCoordinate;
+      for (const auto& [key, p] : kReceiver)
+        if (name == key) kind = p;
+      u->parameter.push_back(kind);
+      scale.push_back(kind == Parameter::kAlpha || kind == Parameter::kBeta || kind == Parameter::kGamma
+                          ? 1.0 / kDegreesPerRadian
+                          : 1.0);
+    }
+    u->covariance.resize(static_cast<int>(m), static_cast<int>(m));
+    for (size_t i = 0; i < m; ++i)
+      for (size_t j = 0; j < m; ++j) u->covariance(i, j) = c.covariance[i * m + j] * scale[i] * scale[j];
+    model.calibration = std::move(u);
+  }
   return model;
 }
+
+namespace {
+// The rows of the calibration's covariance for an emitter's x, y, z (-1: not estimated).
+void CalibratedCoordinates(const calib::Calibration& c, const std::string& id, int out[3]) {
+  const char* const kAxis[3] = {".x_mm", ".y_mm", ".z_mm"};
+  for (int d = 0; d < 3; ++d) {
+    out[d] = -1;
+    for (size_t k = 0; k < c.covariance_parameters.size(); ++k) {
+      const std::string& name = c.covariance_parameters[k];
+      if (name == "emitter." + id + kAxis[d] || (d == 2 && name == "emitters.z_mm")) out[d] = static_cast<int>(k);
+    }
+  }
+}
+}  // namespace
 
 std::vector<WindowFix> LocateWindows(const calib::Calibration& calibration,
                                      const std::vector<ImpactWindow>& windows, const LocateOptions& options,
@@ -66,6 +104,7 @@ std::vector<WindowFix> LocateWindows(const calib::Calibration& calibration,
         continue;
       }
       EmitterObservation o{{e->xyz_mm[0], e->xyz_mm[1], e->xyz_mm[2]}, x_mm, y_mm, 0, 0};
+      CalibratedCoordinates(calibration, id, o.calibrated);
       Eigen::Matrix2d c;
       if (RowImpactCovariance(row, options.psd_length_x_mm, options.psd_length_y_mm, n_eff, &c)) {
         o.covariance_mm2[0] = c(0, 0);
@@ -152,7 +191,7 @@ const std::vector<FixColumn>& FixColumns() {
        "RMS reprojection residual (undistorted plane)"},
       {"sigma_x_mm", "mm", "%.4f",
        [](const F& f) { return Pose(f, [](const F& g) { return std::sqrt(g.fix.covariance(0, 0)); }); },
-       "1-sigma of x, from each impact's noise"},
+       "1-sigma of x, from each impact's noise and the calibration's covariance"},
       {"sigma_y_mm", "mm", "%.4f",
        [](const F& f) { return Pose(f, [](const F& g) { return std::sqrt(g.fix.covariance(1, 1)); }); },
        "1-sigma of y"},

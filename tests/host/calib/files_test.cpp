@@ -62,6 +62,42 @@ TEST(CalibrationFile, PsdLengthIsBothOrNeitherAndPositive) {
   EXPECT_EQ(error_of("psd_length_x_mm = 9.0\npsd_length_y_mm = 9.0\n"), "no error");
 }
 
+TEST(CalibrationFile, CovarianceRoundTripsAndBadTablesAreRefused) {
+  const std::string path = Temp("covariance_calib.toml");
+  Write(path, std::string(kCalibWithoutPsd) + kCalibEmitter);
+  Calibration c = ReadCalibration(path);
+  EXPECT_TRUE(c.covariance_parameters.empty());  // no table: the calibration is taken as exact
+  c.covariance_parameters = {"f_mm", "emitter.2.x_mm", "emitters.z_mm"};
+  c.covariance = {4e-4, 1e-3, 0, 1e-3, 25.0, -0.5, 0, -0.5, 64.0};
+  WriteCalibration(path, c);
+  const Calibration back = ReadCalibration(path);
+  EXPECT_EQ(back.covariance_parameters, c.covariance_parameters);
+  EXPECT_EQ(back.covariance, c.covariance);  // 17 digits: the same doubles
+
+  const auto error_of = [&](const std::string& table) -> std::string {
+    Write(path, std::string(kCalibWithoutPsd) + kCalibEmitter + table);
+    try {
+      ReadCalibration(path);
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  const std::string head = "[covariance]\nparameters = [\"f_mm\", \"emitter.2.y_mm\"]\n";
+  EXPECT_EQ(error_of(head + "matrix = [[1.0, 0.1], [0.1, 2.0]]\n"), "no error");
+  EXPECT_NE(error_of(head + "matrix = [[1.0, 0.1], [0.2, 2.0]]\n").find("[covariance] matrix: not symmetric"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + "matrix = [[1.0, 0.1]]\n").find("matrix: 1 rows for 2 parameters"), std::string::npos);
+  EXPECT_NE(error_of(head + "matrix = [[-1.0, 0.1], [0.1, 2.0]]\n").find("diagonal entry 1 is negative"),
+            std::string::npos);
+  EXPECT_NE(error_of("[covariance]\nparameters = [\"emitter.9.x_mm\"]\nmatrix = [[1.0]]\n")
+                .find("'emitter.9.x_mm' is not a calibrated parameter of this file"),
+            std::string::npos);
+  EXPECT_NE(error_of("[covariance]\nparameters = [\"f_mm\", \"f_mm\"]\nmatrix = [[1.0, 0.0], [0.0, 1.0]]\n")
+                .find("'f_mm' appears twice"),
+            std::string::npos);
+}
+
 TEST(SiteFile, ReadsAndDefaults) {
   Write(Temp("site.toml"), kSite);
   const Site s = ReadSite(Temp("site.toml"));

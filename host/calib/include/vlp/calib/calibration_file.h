@@ -35,6 +35,15 @@ struct Calibration {
   double sigma_alpha_deg = 0, sigma_beta_deg = 0, sigma_gamma_deg = 0;
   double reprojection_rms_um = 0;
   std::vector<std::string> warnings;
+  // The estimated parameters' joint covariance (ceres::Covariance), in file
+  // units (mm, 1/mm^2, 1/mm^4, deg), row-major over covariance_parameters:
+  // f_mm, cx_mm, cy_mm, k1_per_mm2, k2_per_mm4, alpha_deg, beta_deg,
+  // gamma_deg, emitter.<id>.x_mm / y_mm / z_mm, emitters.z_mm (the common
+  // height); empty: none (held fixed, or the truth). The sigma_* above are
+  // its diagonal's roots; locate needs the whole matrix, because the
+  // emitters' and the misalignment's errors largely cancel in a fix.
+  std::vector<std::string> covariance_parameters;
+  std::vector<double> covariance;
 
   const EmitterPosition* FindEmitter(const std::string& id) const;
 };

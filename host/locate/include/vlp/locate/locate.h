@@ -49,7 +49,8 @@ struct Fix {
   double residual_um = 0.0;    // RMS reprojection residual (undistorted plane, not whitened)
   // Covariance of (x, y, z, yaw, roll, pitch) in mm and rad, zero rows for
   // parameters that were held fixed: (J^T J)^-1 of the residuals whitened by
-  // each impact's noise (EmitterObservation::covariance_mm2).
+  // each impact's noise (EmitterObservation::covariance_mm2), plus the
+  // calibration's share (ReceiverModel::calibration; docs/geometry.md).
   Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Zero();
   double chi2 = 0.0;           // sum of the whitened residuals' squares
   int dof = 0;                 // 2 * emitters_used - free_parameters

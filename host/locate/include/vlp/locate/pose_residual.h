@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 
+#include <memory>
 #include <vector>
 
 #include "vlp/geometry/receiver_model.h"
@@ -29,12 +30,25 @@ struct EmitterObservation {
   // Whitening in the undistorted plane, lower triangular: w00, w10, w11
   // (filled by the solver; all 0: 1 / impact_sigma_mm on each axis).
   double whiten[3] = {0, 0, 0};
+  // Which calibrated parameter (CalibrationUncertainty::parameter) each of
+  // emitter_mm's coordinates is; -1: taken as exact.
+  int calibrated[3] = {-1, -1, -1};
+};
+
+// The calibration's joint covariance (calib.toml [covariance]), in the
+// model's units (mm, 1/mm^2, 1/mm^4, rad).
+struct CalibrationUncertainty {
+  enum class Parameter { kF, kCx, kCy, kK1, kK2, kAlpha, kBeta, kGamma, kEmitterCoordinate };
+  std::vector<Parameter> parameter;
+  Eigen::MatrixXd covariance;
 };
 
 struct ReceiverModel {
   geometry::ReceiverIntrinsics<double> intrinsics;
   geometry::Misalignment<double> misalignment;
   double impact_sigma_mm = 0.002;
+  // Null: the calibration is taken as exact (fix covariances from the impacts' noise only).
+  std::shared_ptr<const CalibrationUncertainty> calibration;
 };
 
 template <int kNumResiduals, int kNumParameters>
