@@ -59,8 +59,11 @@ fi
 grep -q "modules\.[a-z.]*bin (opened) is from $kpkg, which" "$work/modprobe-missing.out" ||
   { cat "$work/modprobe-missing.out"; fail "the index is not charged to $kpkg"; }
 # 5. The caches glib's triggers write (no package owns them) pass.
-glib_caches=(/usr/share/glib-2.0/schemas/gschemas.compiled /usr/lib/x86_64-linux-gnu/gio/modules/giomodule.cache)
-for f in "${glib_caches[@]}"; do [ -f "$f" ] || fail "$f missing: is chromium (libglib2.0-0) installed?"; done
-for f in "${glib_caches[@]}"; do printf '43 openat(AT_FDCWD, "%s", O_RDONLY) = 3\n' "$f"; done > "$work/glib.trace"
+#    (check-deps skips a file that does not exist: a machine without them
+#    has nothing to check here.)
+: > "$work/glib.trace"
+for f in /usr/share/glib-2.0/schemas/gschemas.compiled /usr/lib/x86_64-linux-gnu/gio/modules/giomodule.cache; do
+  if [ -f "$f" ]; then printf '43 openat(AT_FDCWD, "%s", O_RDONLY) = 3\n' "$f" >> "$work/glib.trace"; fi
+done
 "$check" "$work/glib.trace" > "$work/glib.out" 2>&1 || { cat "$work/glib.out"; fail "glib's trigger caches were refused"; }
 echo "check-deps test: passed"
