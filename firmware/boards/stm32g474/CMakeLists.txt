@@ -99,7 +99,12 @@ set(_vboard_cases
   # per converted sample at 1 MS/s: more than the 170 the G474 has, so it
   # overruns (QEMU's DMA keeps no such time); the untouched rows still agree.
   "goertzel_clipped|${vlp_fw_three}|method=goertzel ${vlp_fw_clip_cfg}|overrun"
-  "goertzel_eight|${vlp_fw_eight}|method=goertzel ${vlp_fw_eight_cfg}|overrun")
+  "goertzel_eight|${vlp_fw_eight}|method=goertzel ${vlp_fw_eight_cfg}|overrun"
+  # The estimator and thresholds from the words; an off-PSD spot and a dark
+  # emitter (flags 16 and 32): equal to `vlp replay`'s, flags included.
+  "iq_thresholds|${vlp_fw_three}|method=iq ${vlp_fw_threshold_cfg}|same"
+  "iq_faults|${vlp_fw_faults}|method=iq ${vlp_fw_faults_cfg}|same"
+  "goertzel_faults|${vlp_fw_faults}|method=goertzel ${vlp_fw_faults_cfg}|same")
 # A mutation on the data path: DMA1 channel 2 (the Y pair stream, whose
 # HT/TC interrupt completes blocks) without CIRC must fail the comparison.
 list(APPEND _vboard_cases "iq_lab_no_circ|${vlp_fw_lab}|method=iq ${vlp_fw_lab_cfg}|same|DMA1.CCR2.CIRC")
