@@ -43,7 +43,6 @@ class SampleRing {
   static constexpr size_t kBlockSize = kBlockFrames;
   static constexpr size_t kBlockCount = kBlocks;
   static constexpr size_t kCapacityFrames = kBlockFrames * kBlocks;
-  static constexpr RingWriter kWriterKind = kWriter;
   // Complete blocks that survive: the one after them is the next written.
   static constexpr uint32_t kSurvivingBlocks =
       kWriter == RingWriter::kDmaInPlace ? uint32_t{kBlocks - 1} : uint32_t{kBlocks};

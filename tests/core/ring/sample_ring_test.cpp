@@ -7,10 +7,11 @@ namespace {
 
 using Ring = SampleRing<4, 2>;  // two blocks: the DMA's half and full transfer
 
-// Software "DMA": fills the block being written with a recognisable value.
-void Produce(Ring& ring, int16_t value) {
+// Software producer: fills the block being written with a recognisable value.
+template <class AnyRing>
+void Produce(AnyRing& ring, int16_t value) {
   AdcFrame* block = ring.ProducerBlock();
-  for (size_t i = 0; i < Ring::kBlockSize; ++i) block[i].ch[0] = value;
+  for (size_t i = 0; i < AnyRing::kBlockSize; ++i) block[i].ch[0] = value;
   ring.OnBlockComplete();
 }
 
@@ -79,25 +80,19 @@ TEST(SampleRing, BlockOverwrittenWhileProcessedIsReported) {
 // leaves both blocks intact until the next copy: the verdicts follow the data.
 using CopyRing = SampleRing<4, 2, RingWriter::kCopyAtCompletion>;
 
-void Copy(CopyRing& ring, int16_t value) {
-  AdcFrame* block = ring.ProducerBlock();
-  for (size_t i = 0; i < CopyRing::kBlockSize; ++i) block[i].ch[0] = value;
-  ring.OnBlockComplete();
-}
-
 TEST(SampleRing, CopiedBlockSurvivesOneMoreCompletion) {
   CopyRing ring;
   BlockView view;
-  Copy(ring, 7);
+  Produce(ring, 7);
   ASSERT_TRUE(ring.Claim(view));
-  Copy(ring, 8);  // into the other block: ours is untouched
+  Produce(ring, 8);  // into the other block: ours is untouched
   EXPECT_TRUE(ring.Intact(view));
   EXPECT_EQ(view.frames[0].ch[0], 7);
   EXPECT_TRUE(ring.Finish(view));
   ASSERT_TRUE(ring.Claim(view));
   EXPECT_EQ(view.frames[0].ch[0], 8);
-  Copy(ring, 9);
-  Copy(ring, 10);  // the second copy lands on the block being processed
+  Produce(ring, 9);
+  Produce(ring, 10);  // the second copy lands on the block being processed
   EXPECT_EQ(view.frames[0].ch[0], 10);
   EXPECT_FALSE(ring.Intact(view));
   EXPECT_FALSE(ring.Finish(view));
@@ -107,7 +102,7 @@ TEST(SampleRing, CopiedBlockSurvivesOneMoreCompletion) {
 TEST(SampleRing, CopiedRingKeepsTheNewestTwoWhenLapped) {
   CopyRing ring;
   BlockView view;
-  for (int16_t i = 0; i < 5; ++i) Copy(ring, i);
+  for (int16_t i = 0; i < 5; ++i) Produce(ring, i);
   ASSERT_TRUE(ring.Claim(view));
   EXPECT_EQ(view.lost_before, 3u);
   EXPECT_EQ(view.sequence, 3u);
