@@ -9,6 +9,7 @@ set(VLP_HOST_MODULES
   dsp         # host-only discrimination: FFT, band-pass + RMS
   kernels     # host SIMD kernels for the fixed-point banks (runtime dispatch)
   geometry    # lens, distortion, PSD and pose models (templated, Ceres-ready)
+  optics      # the optical channel: Lambertian gain, a diffuse wall's spots (sim, boundaries, locate)
   frames      # coordinate frames: ENU/NED, output frame, sensor mounting (docs/frames.md)
   sim         # scenario -> capture + truth
   boundaries  # optical boundaries: threshold angle, BER/PDR (which emitters to trust)

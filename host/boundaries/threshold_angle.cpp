@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "vlp/sim/lambertian.h"
+#include "vlp/optics/lambertian.h"
 
 namespace vlp::boundaries {
 namespace {
@@ -31,9 +31,9 @@ LinkBudget PaperTableTwoLink(double noise_variance, double height_m) {
 double ReceivedPower(const LinkBudget& link, double irradiance_rad, double tilt_rad) {
   const double c = std::cos(irradiance_rad);
   if (!(c > 0)) return 0.0;
-  const double m = sim::LambertianOrder(link.half_power_angle_rad);
+  const double m = optics::LambertianOrder(link.half_power_angle_rad);
   const double incidence = std::fabs(irradiance_rad + tilt_rad);
-  return link.transmit_power_w * sim::LosGain(m, link.detector_area_m2, link.height_m / c, irradiance_rad, incidence,
+  return link.transmit_power_w * optics::LosGain(m, link.detector_area_m2, link.height_m / c, irradiance_rad, incidence,
                                               link.field_of_view_rad, 1.0, ConcentratorGain(link));
 }
 
@@ -56,7 +56,7 @@ double ThresholdAngle(const LinkBudget& link, double required_snr, double tilt_r
 }
 
 double ThresholdAngleClosedForm(const LinkBudget& link, double required_snr) {
-  const double m = sim::LambertianOrder(link.half_power_angle_rad);
+  const double m = optics::LambertianOrder(link.half_power_angle_rad);
   const double h = link.height_m;
   const double rhs = 2 * M_PI * h * h * std::sqrt(link.noise_variance * required_snr) /
                      (link.responsivity * link.transmit_power_w * link.detector_area_m2 * (m + 1) *

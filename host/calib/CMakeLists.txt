@@ -2,7 +2,7 @@
 add_library(vlp_calib STATIC calibration_file.cpp site_file.cpp
                              observations_file.cpp weak_calibration.cpp obs_from_replay.cpp)
 target_include_directories(vlp_calib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(vlp_calib PUBLIC vlp_rows vlp_geometry vlp_common Ceres::ceres Eigen3::Eigen)
+target_link_libraries(vlp_calib PUBLIC vlp_rows vlp_geometry vlp_optics vlp_common Ceres::ceres Eigen3::Eigen)
 
 add_library(vlp_calibrate_command OBJECT command.cpp)
 vlp_add_command(vlp_calibrate_command)

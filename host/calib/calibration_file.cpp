@@ -9,6 +9,7 @@
 #include "vlp/common/number_format.h"
 #include "vlp/common/toml_reader.h"
 #include "vlp/geometry/angle_units.h"
+#include "vlp/optics/wall_panel_toml.h"
 
 namespace vlp::calib {
 namespace {
@@ -113,6 +114,7 @@ Calibration ReadCalibration(const TomlDocument& doc) {
     e.sigma_mm[0] = t.OptionalNumber("sigma_x_mm").value_or(0);
     e.sigma_mm[1] = t.OptionalNumber("sigma_y_mm").value_or(0);
     e.sigma_mm[2] = t.OptionalNumber("sigma_z_mm").value_or(0);
+    e.half_power_angle_deg = t.OptionalNumber("half_power_angle_deg", 1e-3, 89.999).value_or(e.half_power_angle_deg);
     t.Finish();
     if (c.FindEmitter(e.id) != nullptr) t.Fail("id", "emitter id '" + e.id + "' appears twice");
     c.emitters.push_back(e);
@@ -146,6 +148,7 @@ Calibration ReadCalibration(const TomlDocument& doc) {
     c.covariance_parameters = std::move(*names);
     cov->Finish();
   }
+  for (const TomlTable& t : root.TableArray("wall")) c.walls.push_back(optics::ReadWallPanel(t, optics::WallKeys::kAsKnown));
   root.Finish();
   return c;
 }
@@ -186,7 +189,11 @@ void WriteCalibration(std::ostream& out, const Calibration& c, const char* writt
     out << "\n[[emitter]]\nid = " << TomlId(e.id) << "\n"
         << "x_mm = " << Num(e.xyz_mm[0]) << "\ny_mm = " << Num(e.xyz_mm[1]) << "\nz_mm = " << Num(e.xyz_mm[2])
         << "\nsigma_x_mm = " << Num(e.sigma_mm[0]) << "\nsigma_y_mm = " << Num(e.sigma_mm[1])
-        << "\nsigma_z_mm = " << Num(e.sigma_mm[2]) << "\n";
+        << "\nsigma_z_mm = " << Num(e.sigma_mm[2]) << "\nhalf_power_angle_deg = " << Num(e.half_power_angle_deg) << "\n";
+  }
+  for (const auto& w : c.walls) {
+    out << "\n[[wall]]\n";
+    optics::WriteWallPanel(out, w, optics::WallKeys::kAsKnown);
   }
   out << "\n[fit]\nreprojection_rms_um = " << Num(c.reprojection_rms_um) << "\nwarnings = [";
   for (size_t i = 0; i < c.warnings.size(); ++i) {

@@ -4,6 +4,7 @@
 
 #include "vlp/common/error.h"
 #include "vlp/common/toml_reader.h"
+#include "vlp/optics/wall_panel_toml.h"
 
 namespace vlp::calib {
 
@@ -78,11 +79,13 @@ Site ReadSite(const TomlDocument& doc) {
     e.xyz_mm[1] = t.Number("y_mm");
     e.xyz_mm[2] = t.Number("z_mm");
     e.tolerance_mm = t.Number("tolerance_mm");
+    e.half_power_angle_deg = t.OptionalNumber("half_power_angle_deg", 1e-3, 89.999).value_or(e.half_power_angle_deg);
     t.Finish();
     if (!(e.tolerance_mm > 0)) t.Fail("tolerance_mm", "must be > 0");
     if (s.FindEmitter(e.id) != nullptr) t.Fail("id", "emitter id '" + e.id + "' appears twice");
     s.emitters.push_back(e);
   }
+  for (const TomlTable& t : root.TableArray("wall")) s.walls.push_back(optics::ReadWallPanel(t, optics::WallKeys::kAsKnown));
   root.Finish();
   return s;
 }

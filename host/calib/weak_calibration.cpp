@@ -302,6 +302,7 @@ void ReadEstimates(const Site& site, const std::vector<CalibrationPosition>& pos
   c.impact_sigma_mm = site.impact_sigma_mm;
   c.psd_length_x_mm = site.psd_size_x_mm;
   c.psd_length_y_mm = site.psd_size_y_mm;
+  c.walls = site.walls;
   double z_sum = 0;
   for (size_t n = 0; n < positions.size(); ++n) {
     const double* pose = p.pose(n);
@@ -402,6 +403,7 @@ void AddCovariance(const Site& site, ParameterBlocks* p, ceres::Problem* problem
   c->sigma_gamma_deg = std::sqrt(cm[8]) * kDegreesPerRadian;
   for (auto& [id, b] : p->emitters) {
     EmitterPosition e{id, {b.xy[0], b.xy[1], *b.z}, {0, 0, 0}};
+    if (const SiteEmitter* given = site.FindEmitter(id)) e.half_power_angle_deg = given->half_power_angle_deg;
     if (!site.fix_emitters) {
       covariance.GetCovarianceBlock(b.xy, b.xy, cxy);
       covariance.GetCovarianceBlock(b.z, b.z, &cz);

@@ -6,7 +6,7 @@ find_package(Boost 1.74 REQUIRED)
 add_library(vlp_locate STATIC locate.cpp impacts_file.cpp locate_file.cpp accuracy.cpp locate_flags.cpp
             impact_noise.cpp integrity.cpp)
 target_include_directories(vlp_locate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(vlp_locate PUBLIC vlp_rows vlp_geometry vlp_calib vlp_frames vlp_common Ceres::ceres Eigen3::Eigen
+target_link_libraries(vlp_locate PUBLIC vlp_rows vlp_geometry vlp_optics vlp_calib vlp_frames vlp_common Ceres::ceres Eigen3::Eigen
                       PRIVATE Boost::headers)
 
 add_library(vlp_locate_command OBJECT command.cpp accuracy_command.cpp)

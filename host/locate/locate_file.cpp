@@ -9,6 +9,7 @@
 #include "vlp/common/number_format.h"
 #include "vlp/geometry/angle_units.h"
 #include "vlp/locate/impact_noise.h"
+#include "vlp/optics/wall_reflection.h"
 
 namespace vlp::locate {
 namespace {
@@ -58,6 +59,39 @@ void CalibratedCoordinates(const calib::Calibration& c, const std::string& id, i
     }
   }
 }
+// The walls' shift of each impact point (calib.toml [[wall]]), predicted at
+// the fix's pose and removed, then the fix solved again: the shift changes
+// slowly with the pose (microns of shift per centimetre), so three passes
+// settle it. Each impact's covariance gains the shift's own uncertainty
+// (the walls' reflectance_sigma). Without a pose (no fix) nothing is removed.
+void RemoveWallShifts(const calib::Calibration& calibration, const ReceiverModel& model,
+                      const LocateOptions& options, const std::vector<const calib::EmitterPosition*>& emitters,
+                      std::vector<EmitterObservation>* obs) {
+  optics::Optics optics{model.intrinsics, model.misalignment, calibration.psd_length_x_mm,
+                        calibration.psd_length_y_mm};
+  if (!calibration.HasPsdLength()) optics.psd_length_x_mm = options.psd_length_x_mm, optics.psd_length_y_mm = options.psd_length_y_mm;
+  const std::vector<EmitterObservation> measured = *obs;
+  for (int pass = 0; pass < 3; ++pass) {
+    const Fix fix = Locate(model, *obs, options);
+    if (!fix.ok) return;
+    for (size_t i = 0; i < obs->size(); ++i) {
+      const calib::EmitterPosition& e = *emitters[i];
+      const optics::LambertianSource source{{e.xyz_mm[0], e.xyz_mm[1], e.xyz_mm[2]}, {0, 0, -1}, e.half_power_angle_deg};
+      const optics::ReflectionShift shift = optics::WallShift(source, optics, fix.pose, calibration.walls);
+      EmitterObservation& o = (*obs)[i];
+      o = measured[i];
+      if (!shift.valid) continue;
+      o.x_mm -= shift.dx_mm;
+      o.y_mm -= shift.dy_mm;
+      double* c = o.covariance_mm2;
+      if (c[0] == 0 && c[1] == 0 && c[2] == 0) c[0] = c[2] = model.impact_sigma_mm * model.impact_sigma_mm;
+      c[0] += shift.sigma_xx_mm2;
+      c[1] += shift.sigma_xy_mm2;
+      c[2] += shift.sigma_yy_mm2;
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<WindowFix> LocateWindows(const calib::Calibration& calibration,
@@ -65,6 +99,11 @@ std::vector<WindowFix> LocateWindows(const calib::Calibration& calibration,
                                      std::vector<std::string>* notes) {
   const ReceiverModel model = ModelFromCalibration(calibration);
   std::set<std::string> unknown, beyond;
+  // The wall model needs the PSD's size (where the spots land, eqs. 1-2).
+  const bool can_model_walls = calibration.HasPsdLength() ||
+                               (std::isfinite(options.psd_length_x_mm) && std::isfinite(options.psd_length_y_mm));
+  if (!calibration.walls.empty() && !can_model_walls)
+    notes->push_back("the calibration's walls are not modelled: neither it nor --psd-length-mm gives the PSD's size");
   std::vector<WindowFix> fixes;
   fixes.reserve(windows.size());
   uint32_t n_eff_samples = 0;
@@ -75,6 +114,7 @@ std::vector<WindowFix> LocateWindows(const calib::Calibration& calibration,
       n_eff = EffectiveSamples(w.window_samples, options.window_taper_permille);
     }
     std::vector<EmitterObservation> obs;
+    std::vector<const calib::EmitterPosition*> emitters;
     std::vector<std::string> ids;
     std::vector<uint16_t> used;
     WindowFix fix;
@@ -112,9 +152,11 @@ std::vector<WindowFix> LocateWindows(const calib::Calibration& calibration,
         o.covariance_mm2[2] = c(1, 1);
       }
       obs.push_back(o);
+      emitters.push_back(e);
       ids.push_back(id);
       used.push_back(row.emitter);
     }
+    if (!calibration.walls.empty() && can_model_walls) RemoveWallShifts(calibration, model, options, emitters, &obs);
     CheckedFix checked = LocateChecked(model, obs, ids, options);
     fix.fix = std::move(checked.fix);
     fix.verdict = checked.verdict;

@@ -2,7 +2,7 @@
 add_library(vlp_sim gaussian_noise.cpp noise_level.cpp adc.cpp emitter.cpp channel.cpp scenario.cpp simulator.cpp)
 target_include_directories(vlp_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(vlp_sim PUBLIC cxx_std_17)
-target_link_libraries(vlp_sim PUBLIC vlp_common vlp_config vlp_geometry vlp_cdma vlp_reference)
+target_link_libraries(vlp_sim PUBLIC vlp_common vlp_config vlp_geometry vlp_optics vlp_cdma vlp_reference)
 
 # `vlp simulate`: needs the WAV writer of host/capture, and the calib.toml
 # writer of host/calib (a later module: named here, resolved at generation).

@@ -8,17 +8,6 @@
 
 namespace vlp::sim {
 
-std::array<double, 3> Normalized(const std::array<double, 3>& v) {
-  const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  return {v[0] / n, v[1] / n, v[2] / n};
-}
-
-double AngleBetweenRad(const std::array<double, 3>& a, const std::array<double, 3>& b) {
-  const auto ua = Normalized(a), ub = Normalized(b);
-  const double c = ua[0] * ub[0] + ua[1] * ub[1] + ua[2] * ub[2];
-  return std::acos(std::clamp(c, -1.0, 1.0));
-}
-
 EmitterWaveform::EmitterWaveform(const Emitter& e, uint64_t seed)
     : e_(e), jitter_(seed, Mix64(0x6A177E5ull + static_cast<uint64_t>(e.id))) {
   if (e.modulation == Modulation::kKasami) {

@@ -10,6 +10,7 @@
 #include "vlp/common/toml_reader.h"
 #include "vlp/config/receiver_toml.h"
 #include "vlp/geometry/angle_units.h"
+#include "vlp/optics/wall_panel_toml.h"
 
 namespace vlp::sim {
 namespace {
@@ -115,21 +116,7 @@ Scenario ReadScenario(const TomlDocument& doc) {
       t->Fail("bandwidth_hz", "goes only with snr_dbhz");
     t->Finish();
   }
-  if (const auto t = top.OptionalTable("wall")) {
-    Wall w;
-    w.corner_mm = Vec3(*t, "corner_mm");
-    w.edge_u_mm = Vec3(*t, "edge_u_mm");
-    w.edge_v_mm = Vec3(*t, "edge_v_mm");
-    w.reflectance = t->OptionalNumber("reflectance", 0.0, 1.0).value_or(w.reflectance);
-    w.patches_u = static_cast<int>(t->OptionalInteger("patches_u", 1, 1 << 20).value_or(w.patches_u));
-    w.patches_v = static_cast<int>(t->OptionalInteger("patches_v", 1, 1 << 20).value_or(w.patches_v));
-    const auto& u = w.edge_u_mm;
-    const auto& v = w.edge_v_mm;
-    const double area = std::hypot(u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]);
-    if (!(area > 0.0)) t->Fail("edge_v_mm", "parallel to edge_u_mm (or zero): the wall has no area");
-    t->Finish();
-    s.wall = w;
-  }
+  if (const auto t = top.OptionalTable("wall")) s.wall = optics::ReadWallPanel(*t, optics::WallKeys::kTruth);
   const auto emitters = top.TableArray("emitter");
   if (emitters.empty()) top.Fail("emitter", "no [[emitter]] given");
   std::set<int> ids;

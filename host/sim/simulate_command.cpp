@@ -24,13 +24,18 @@ struct SimulateOptions {
 
 // What a perfect calibration of the scenario would give (docs/calib-toml.md):
 // its lens and misalignment, its emitters (dark ones too: they are
-// configured), the mean lens height of its windows and its PSD; no sigma.
+// configured) with their beams' half-power angles, the mean lens height of
+// its windows, its PSD and its wall (its true reflectance, as exact); no sigma.
 vlp::calib::Calibration TrueCalibration(const vlp::sim::Scenario& s) {
   vlp::calib::Calibration c;
   c.intrinsics = s.receiver.intrinsics;
   c.misalignment = s.receiver.misalignment;
-  for (const auto& e : s.emitters)
-    c.emitters.push_back({std::to_string(e.id), {e.position_mm[0], e.position_mm[1], e.position_mm[2]}});
+  for (const auto& e : s.emitters) {
+    vlp::calib::EmitterPosition p{std::to_string(e.id), {e.position_mm[0], e.position_mm[1], e.position_mm[2]}};
+    p.half_power_angle_deg = e.half_power_angle_deg;
+    c.emitters.push_back(p);
+  }
+  if (s.wall) c.walls.push_back(*s.wall);
   const auto poses = vlp::sim::WindowPoses(s);
   double z = 0.0;
   for (const auto& p : poses) z += p.z_mm;

@@ -6,7 +6,7 @@
 
 #include "vlp/boundaries/packet_link.h"
 #include "vlp/geometry/angle_units.h"
-#include "vlp/sim/lambertian.h"
+#include "vlp/optics/lambertian.h"
 
 namespace vlp::boundaries {
 namespace {
@@ -27,7 +27,7 @@ TEST(ThresholdAngle, PaperLinkIsTableTwo) {
 
 TEST(ThresholdAngle, OnAxisPowerIsEquationOne) {
   const LinkBudget l = PaperLink();
-  const double m = sim::LambertianOrder(l.half_power_angle_rad);
+  const double m = optics::LambertianOrder(l.half_power_angle_rad);
   const double g = 1.5 * 1.5;  // n^2 / sin^2(90 deg)
   EXPECT_NEAR(ReceivedPower(l, 0.0), l.transmit_power_w * (m + 1) / (2 * M_PI) * l.detector_area_m2 * g, 1e-18);
   // Off axis: d = h / cos(phi), cos^m(phi) at the LED and cos(phi) at the receiver.
@@ -45,7 +45,7 @@ TEST(ThresholdAngle, MeetsTheRequiredSnrExactlyAndMatchesEquationThirteen) {
     EXPECT_NEAR(LinkSnr(l, phi) / required, 1.0, 1e-9) << bits;
     EXPECT_NEAR(phi, ThresholdAngleClosedForm(l, required), 1e-9) << bits;
     // Eq. 13 as printed: cos(phi)^(m+2) = 2 pi h^2 sigma Q^-1(.) / (R Pt A (m+1) g cos(phi)).
-    const double m = sim::LambertianOrder(l.half_power_angle_rad);
+    const double m = optics::LambertianOrder(l.half_power_angle_rad);
     const double rhs = 2 * M_PI * std::sqrt(l.noise_variance) * InverseQFunction(RequiredBitErrorRate(0.8, bits)) /
                        (l.transmit_power_w * l.detector_area_m2 * (m + 1) * 2.25 * std::cos(phi));
     EXPECT_NEAR(std::acos(std::pow(rhs, 1.0 / (m + 2))), phi, 1e-9) << bits;

@@ -1,5 +1,5 @@
 vlp_add_gtest(locate_tests SOURCES locate_test.cpp locate_file_test.cpp input_checks_test.cpp accuracy_test.cpp
-              calibration_covariance_test.cpp
+              calibration_covariance_test.cpp walls_test.cpp
               integrity_test.cpp LIBS vlp_locate)
 find_package(Boost 1.74 REQUIRED)
 target_link_libraries(locate_tests PRIVATE Boost::headers)

@@ -1,7 +1,7 @@
 // Optical boundary of an LED's footprint as a threshold angle (optical-
 // boundaries paper, Section 3.2): the largest irradiance angle at which a
 // receiver on a plane h below the LED still gets the SNR it needs, instead
-// of the LED's half or full angle. The channel is eq. 1 (vlp/sim/lambertian.h)
+// of the LED's half or full angle. The channel is eq. 1 (vlp/optics/lambertian.h)
 // with d = h / cos(phi); the receiver tilted by t away from the LED sees
 // the ray at incidence psi = phi + t (eq. 22).
 #pragma once

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "vlp/geometry/receiver_parameters.h"
+#include "vlp/optics/wall_reflection.h"
 
 namespace vlp {
 class TomlDocument;
@@ -18,6 +19,9 @@ struct EmitterPosition {
   std::string id;  // matches the `emitter` column of impact CSVs
   double xyz_mm[3];
   double sigma_mm[3] = {0, 0, 0};  // 1-sigma from the calibration (0 = not estimated)
+  // Its beam's half-power angle (pointing straight down): what the wall
+  // model (`walls`) needs of it.
+  double half_power_angle_deg = 60.0;
 };
 
 struct Calibration {
@@ -44,6 +48,9 @@ struct Calibration {
   // emitters' and the misalignment's errors largely cancel in a fix.
   std::vector<std::string> covariance_parameters;
   std::vector<double> covariance;
+  // Reflecting walls of the site (site.toml [[wall]]): locate removes the
+  // shift of each impact point they predict (docs/geometry.md "Walls").
+  std::vector<optics::WallPanel> walls;
 
   const EmitterPosition* FindEmitter(const std::string& id) const;
 };

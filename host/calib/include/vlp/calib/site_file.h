@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "vlp/optics/wall_reflection.h"
+
 namespace vlp {
 class TomlDocument;
 }
@@ -16,10 +18,12 @@ struct SiteEmitter {
   std::string id;
   double xyz_mm[3];
   double tolerance_mm;  // +- bound of the calibrated position around xyz_mm
+  double half_power_angle_deg = 60.0;  // its beam (straight down), for the wall model
 };
 
 struct Site {
   std::vector<SiteEmitter> emitters;
+  std::vector<optics::WallPanel> walls;  // [[wall]]: copied into calib.toml for locate
   double psd_size_x_mm = 9.0, psd_size_y_mm = 9.0;
   double f_nominal_mm = 8.0, f_min_mm = 7.0, f_max_mm = 9.0;
   double center_bound_mm = 0.5;

@@ -1,8 +1,6 @@
-// Optical channel emitter -> PSD for one receiver pose: the line-of-sight spot
-// (Lambertian gain, eq. 1 of the optical-boundaries paper, through the lens
-// model of vlp_geometry) and, optionally, one diffuse (Lambertian, m = 1)
-// reflection off a rectangular wall split into patches, each patch a
-// secondary source whose spot lands where the lens images the patch.
+// Optical channel emitter -> PSD for one receiver pose, in the simulator's
+// units (W, the scenario's emitter and receiver): the line-of-sight spot and,
+// optionally, one diffuse wall's spots, both from vlp_optics.
 #pragma once
 
 #include <array>
@@ -10,19 +8,14 @@
 #include <vector>
 
 #include "vlp/geometry/receiver_parameters.h"
+#include "vlp/optics/wall_reflection.h"
 #include "vlp/sim/emitter.h"
 #include "vlp/sim/receiver.h"
 
 namespace vlp::sim {
 
-struct Wall {
-  std::array<double, 3> corner_mm{0, 0, 0};
-  std::array<double, 3> edge_u_mm{1000, 0, 0};
-  std::array<double, 3> edge_v_mm{0, 0, 1000};
-  double reflectance = 0.5;
-  int patches_u = 20;
-  int patches_v = 20;
-};
+// The wall panel of vlp_optics (scenario.toml [wall]).
+using Wall = optics::WallPanel;
 
 struct LosGeometry {
   bool visible = false;  // in front of the lens, inside the FoV, spot on the PSD

@@ -58,8 +58,5 @@ class EmitterWaveform {
   CounterGaussian jitter_;
 };
 
-// Unit vector helpers shared by the channel code.
-std::array<double, 3> Normalized(const std::array<double, 3>& v);
-double AngleBetweenRad(const std::array<double, 3>& a, const std::array<double, 3>& b);
 
 }  // namespace vlp::sim

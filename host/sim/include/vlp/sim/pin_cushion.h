@@ -21,10 +21,4 @@ inline void ImpactFromCurrents(const double current[kChannels], double length_x_
   *y_mm = p.y_mm;
 }
 
-// True if the spot lies on the active area.
-inline bool OnPsd(double x_mm, double y_mm, double length_x_mm, double length_y_mm) {
-  return x_mm >= -length_x_mm / 2 && x_mm <= length_x_mm / 2 && y_mm >= -length_y_mm / 2 &&
-         y_mm <= length_y_mm / 2;
-}
-
 }  // namespace vlp::sim

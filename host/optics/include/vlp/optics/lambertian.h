@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-namespace vlp::sim {
+namespace vlp::optics {
 
 template <class T>
 T LambertianOrder(const T& half_power_angle_rad) {
@@ -28,4 +28,4 @@ T LosGain(const T& order_m, const T& area, const T& distance, const T& irradianc
          pow(cos(irradiance_rad), order_m) * ts * g * cos(incidence_rad);
 }
 
-}  // namespace vlp::sim
+}  // namespace vlp::optics

@@ -1,0 +1,1 @@
+vlp_add_gtest(optics_tests SOURCES lambertian_test.cpp wall_reflection_test.cpp wall_panel_toml_test.cpp LIBS vlp_optics)
