@@ -42,6 +42,30 @@ TEST(CalibrationFile, PsdLengthRoundTripsAndAnOldFileStillReads) {
   EXPECT_EQ(back.psd_length_y_mm, 4.5);
 }
 
+TEST(CalibrationFile, WallsAndBeamAnglesRoundTrip) {
+  const std::string path = Temp("walls_calib.toml");
+  Write(path, std::string(kCalibWithoutPsd) + kCalibEmitter);
+  Calibration c = ReadCalibration(path);
+  EXPECT_TRUE(c.walls.empty());
+  EXPECT_EQ(c.emitters.at(0).half_power_angle_deg, 60.0);  // the default
+  c.emitters[0].half_power_angle_deg = 22.5;
+  optics::WallPanel w;
+  w.corner_mm = {350, -650, 2300};
+  w.reflectance = 0.4;
+  w.reflectance_sigma = 0.15;
+  w.patches_u = 10;
+  c.walls = {w, w};
+  c.walls[1].corner_mm[0] = -350;
+  WriteCalibration(path, c);
+  const Calibration back = ReadCalibration(path);
+  EXPECT_EQ(back.emitters.at(0).half_power_angle_deg, 22.5);
+  ASSERT_EQ(back.walls.size(), 2u);
+  EXPECT_EQ(back.walls[0].corner_mm, w.corner_mm);
+  EXPECT_EQ(back.walls[1].corner_mm[0], -350.0);
+  EXPECT_EQ(back.walls[0].reflectance_sigma, 0.15);
+  EXPECT_EQ(back.walls[0].patches_u, 10);
+}
+
 TEST(CalibrationFile, PsdLengthIsBothOrNeitherAndPositive) {
   const std::string path = Temp("psd_bad_calib.toml");
   const auto error_of = [&](const std::string& keys) -> std::string {
@@ -105,6 +129,8 @@ TEST(SiteFile, ReadsAndDefaults) {
   EXPECT_EQ(s.emitters[0].id, "2");
   EXPECT_DOUBLE_EQ(s.f_max_mm, 8.8);
   EXPECT_EQ(s.robust_loss, "huber");
+  EXPECT_EQ(s.emitters[0].half_power_angle_deg, 60.0);
+  EXPECT_TRUE(s.walls.empty());
 }
 
 TEST(SiteFile, UnknownAndMissingKeysNameFileAndKey) {

@@ -65,8 +65,16 @@ void ExpectRelative(double value, double truth, double rel, const char* what) {
 
 TEST(WeakCalibration, NoiseFreeDataRecoverAll13Parameters) {
   const Truth t;
-  const auto result = CalibrateWeak(PaperSite(t), Observe(t, 0.0, 0.0));
+  Site site = PaperSite(t);
+  site.walls.resize(1);
+  site.walls[0].reflectance = 0.3;
+  site.emitters[0].half_power_angle_deg = 35.0;
+  const auto result = CalibrateWeak(site, Observe(t, 0.0, 0.0));
   const Calibration& c = result.calibration;
+  // The site's walls and beams go into calib.toml (for locate's wall model).
+  ASSERT_EQ(c.walls.size(), 1u);
+  EXPECT_EQ(c.walls[0].reflectance, 0.3);
+  EXPECT_EQ(c.FindEmitter(site.emitters[0].id)->half_power_angle_deg, 35.0);
   ExpectRelative(c.intrinsics.f_mm, t.in.f_mm, 1e-6, "f");
   ExpectRelative(c.intrinsics.cx_mm, t.in.cx_mm, 1e-6, "cx");
   ExpectRelative(c.intrinsics.cy_mm, t.in.cy_mm, 1e-6, "cy");
