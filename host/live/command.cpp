@@ -146,6 +146,9 @@ void RunLiveCommand(const LiveArgs& a) {
   if (!a.mavlink.url.empty()) {
     vlp::mavlink::SinkOptions sink_options = mavlink_options;
     if (options.frames) sink_options.pose_axes = options.frames->output.axes;  // --frames: NED poses sent as they are
+    std::vector<std::string> site{a.calib};
+    if (!a.flags.frames.empty()) site.push_back(a.flags.frames);
+    sink_options.reset_counter = vlp::mavlink::ResetCounterOf(site);
     mavlink = std::make_unique<vlp::mavlink::MavlinkSink>(sink_options);
     options.sinks.push_back(mavlink.get());
   }

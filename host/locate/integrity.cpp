@@ -49,7 +49,10 @@ int FixQuality(const Fix& fix) {
             : std::log(p / kFalseAlarmPerFix) / std::log(kConsistentPValue / kFalseAlarmPerFix);
   }
   const double g = fix.hdop > 0 ? std::min(1.0, 2.0 / fix.hdop) : 0.0;
-  return static_cast<int>(std::lround(100.0 * c * g));
+  // A fix that passes the test is never 0: 0 means rejected (and "unknown"
+  // to MAVLink); p <= P_fa (c = 0) is a rejection.
+  const int quality = static_cast<int>(std::lround(100.0 * c * g));
+  return c > 0 ? std::max(1, quality) : quality;
 }
 
 CheckedFix LocateChecked(const ReceiverModel& model, const std::vector<EmitterObservation>& obs,

@@ -250,7 +250,7 @@ const std::vector<FixColumn>& FixColumns() {
        "inconsistent (the chi2 test fails and no single emitter explains it); no_fix",
        [](const F& f) { return FixStatus(f); }},
       {"quality", "", "%.0f", [](const F& f) { return double(f.located() ? f.fix.quality : 0); },
-       "0..100: round(100 C G) from the chi2 p-value and the HDOP (docs/geometry.md); 0 unless ok or excluded"},
+       "0..100: round(100 C G) from the chi2 p-value and the HDOP (docs/geometry.md), at least 1; 0 unless ok or excluded"},
       {"detail", "", nullptr, nullptr, "why, when the status is not a plain ok (commas written as ';')",
        [](const F& f) { return f.detail; }},
   };

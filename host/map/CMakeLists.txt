@@ -3,11 +3,12 @@
 # web/live.html, compiled into the binary (embed_file.cmake turns it into a
 # C++ array in the build tree), and the run as Server-Sent Events.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(HTTPLIB IMPORTED_TARGET cpp-httplib)
-if(NOT HTTPLIB_FOUND OR NOT TARGET vlp_live)
-  message(STATUS "cpp-httplib not found (apt install libcpp-httplib-dev): `vlp live --http` is not built")
-  return()
+# Required (tools/install-deps installs it): a missing package must fail the
+# build, not drop `vlp live --http` and its browser tests quietly.
+if(NOT TARGET vlp_live)
+  return()  # a developer's subset build (VLP_ONLY_MODULES) without live
 endif()
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 set(_page ${CMAKE_CURRENT_SOURCE_DIR}/web/live.html)
 set(_embedded ${CMAKE_CURRENT_BINARY_DIR}/live_html.cpp)

@@ -1,6 +1,11 @@
 #include "vlp/mavlink/mavlink_options.h"
 
+#include <fstream>
+#include <iterator>
+
 #include "vlp/common/cli_options.h"
+#include "vlp/common/error.h"
+#include "vlp/protocol/crc16.h"
 
 namespace vlp::mavlink {
 
@@ -38,6 +43,17 @@ SinkOptions ToSinkOptions(const MavlinkArgs& args) {
   options.frame = args.frame == "local_ned" ? LocalFrame::kLocalNed : LocalFrame::kLocalFrd;
   options.system_id = static_cast<uint8_t>(args.system_id);
   return options;
+}
+
+uint8_t ResetCounterOf(const std::vector<std::string>& paths) {
+  uint16_t crc = protocol::kCrc16Init;
+  for (const std::string& path : paths) {
+    std::ifstream in(path, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (!in.good() && !in.eof()) throw Error(path, "cannot read it (for the MAVLink reset_counter)");
+    crc = protocol::Crc16Update(crc, reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
+  }
+  return static_cast<uint8_t>(crc & 0xFF);
 }
 
 }  // namespace vlp::mavlink

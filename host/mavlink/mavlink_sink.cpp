@@ -137,10 +137,12 @@ void MavlinkSink::SendPending() {
       const uint8_t frame = options_.frame == LocalFrame::kLocalNed ? MAV_FRAME_LOCAL_NED : MAV_FRAME_LOCAL_FRD;
       mavlink_msg_odometry_pack_chan(options_.system_id, kComponentId, kChannel, &msg, m.time_usec, frame,
                                      MAV_FRAME_BODY_FRD, m.x, m.y, m.z, m.q.data(), nan, nan, nan, nan, nan, nan,
-                                     m.covariance.data(), velocity_covariance, 0, MAV_ESTIMATOR_TYPE_VISION, m.quality);
+                                     m.covariance.data(), velocity_covariance, options_.reset_counter,
+                                     MAV_ESTIMATOR_TYPE_VISION, m.quality);
     } else {
       mavlink_msg_vision_position_estimate_pack_chan(options_.system_id, kComponentId, kChannel, &msg, m.time_usec,
-                                                     m.x, m.y, m.z, m.roll, m.pitch, m.yaw, m.covariance.data(), 0);
+                                                     m.x, m.y, m.z, m.roll, m.pitch, m.yaw, m.covariance.data(),
+                                                     options_.reset_counter);
     }
     uint8_t buffer[MAVLINK_MAX_PACKET_LEN];
     const bool sent = SendBytes(buffer, mavlink_msg_to_send_buffer(buffer, &msg));

@@ -294,6 +294,10 @@ TEST(Integrity, QualityFromPValueAndHdop) {
   f.dof = 2;
   f.hdop = 4.0;
   EXPECT_EQ(FixQuality(f), 50);
+  // A passing fix rounds to no less than 1 (0 is a rejection's).
+  f.hdop = 1e6;
+  EXPECT_EQ(FixQuality(f), 1);
+  f.hdop = 4.0;
   // One emitter overhead, yaw and height known: HDOP sqrt(2) from the solver.
   const ReceiverModel m = Model();
   EmitterObservation o{{0, 0, 3000}, 0, 0, 0, 0};

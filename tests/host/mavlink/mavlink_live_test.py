@@ -19,6 +19,7 @@ over a pseudo-terminal + ODOMETRY in local_ned):
   - a TIMESYNC request (tc1 = 0) answered: ts1 echoed, tc1 our clock.
 And a bad --mavlink URL is one line, exit 2.
 """
+import binascii
 import argparse
 import csv
 import math
@@ -252,6 +253,9 @@ def run_case(args, case, message, sysid, frame, chunks, calib):
     name = "ODOMETRY" if message == "odometry" else "VISION_POSITION_ESTIMATE"
     got = [m for _, m in messages if m.get_type() == name]
     check(len(got) == len(want), "%s: %d %s, want one per located window (%d)" % (case, len(got), name, len(want)))
+    # docs/mavlink.md: the low byte of calib.toml's CRC-16/CCITT-FALSE (no frames.toml here).
+    with open(calib, "rb") as f:
+        reset = binascii.crc_hqx(f.read(), 0xFFFF) & 0xFF
     for i, (m, w) in enumerate(zip(got, want)):
         at = "%s: %s %d: " % (case, name, i)
         t = m.time_usec if name == "ODOMETRY" else m.usec
@@ -268,8 +272,8 @@ def run_case(args, case, message, sysid, frame, chunks, calib):
             frame_id = mavlink2.MAV_FRAME_LOCAL_NED if frame == "local_ned" else mavlink2.MAV_FRAME_LOCAL_FRD
             check(m.frame_id == frame_id and m.child_frame_id == mavlink2.MAV_FRAME_BODY_FRD,
                   at + "frames %d/%d" % (m.frame_id, m.child_frame_id))
-            check(m.estimator_type == mavlink2.MAV_ESTIMATOR_TYPE_VISION and m.reset_counter == 0,
-                  at + "estimator %d reset %d" % (m.estimator_type, m.reset_counter))
+            check(m.estimator_type == mavlink2.MAV_ESTIMATOR_TYPE_VISION and m.reset_counter == reset,
+                  at + "estimator %d reset %d, want %d" % (m.estimator_type, m.reset_counter, reset))
             check(m.quality == w["quality"], at + "quality %d, want %d" % (m.quality, w["quality"]))
             check(all(math.isnan(v) for v in (m.vx, m.vy, m.vz, m.rollspeed, m.pitchspeed, m.yawspeed)),
                   at + "velocity not NaN")
@@ -277,7 +281,7 @@ def run_case(args, case, message, sysid, frame, chunks, calib):
         else:
             for k in ("roll", "pitch", "yaw"):
                 check(close(wrap(getattr(m, k) - w[k]), 0, 1e-5), at + "%s %.7f, want %.7f" % (k, getattr(m, k), w[k]))
-            check(m.reset_counter == 0, at + "reset_counter %d" % m.reset_counter)
+            check(m.reset_counter == reset, at + "reset_counter %d, want %d" % (m.reset_counter, reset))
     other = "VISION_POSITION_ESTIMATE" if name == "ODOMETRY" else "ODOMETRY"
     check(not any(m.get_type() == other for _, m in messages), "%s: %s sent too" % (case, other))
 

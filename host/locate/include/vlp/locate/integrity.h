@@ -23,7 +23,7 @@ double ChiSquaredPValue(double chi2, int dof);
 
 // round(100 C G): C = 1 at p >= kConsistentPValue, falling linearly in
 // log p to 0 at kFalseAlarmPerFix (0 below), 0.5 when dof = 0 (unchecked);
-// G = min(1, 2 / HDOP). 0 without a fix.
+// G = min(1, 2 / HDOP); at least 1 with a fix, 0 without.
 int FixQuality(const Fix& fix);
 
 enum class Verdict {

@@ -33,6 +33,10 @@ struct SinkOptions {
   LocalFrame frame = LocalFrame::kLocalFrd;
   uint8_t system_id = 1;
   frames::Axes pose_axes = frames::Axes::kEnu;  // of the poses vlp live hands over (--frames)
+  // ODOMETRY / VISION_POSITION_ESTIMATE reset_counter: ResetCounterOf the
+  // run's calibration and frames, so that a run with another site frame or
+  // calibration tells the autopilot its positions jumped.
+  uint8_t reset_counter = 0;
 };
 
 // Our component id (MAV_COMP_ID_VISUAL_INERTIAL_ODOMETRY) and HEARTBEAT type.
