@@ -180,9 +180,19 @@ def wrap(a):
     return (a + math.pi) % (2 * math.pi) - math.pi
 
 
-def expected_pose(row):
-    """The CSV's site pose as MAVLink's local NED / body FRD (docs/mavlink.md)."""
+def expected_pose(row, ned_csv=False):
+    """The CSV's site pose as MAVLink's local NED / body FRD (docs/mavlink.md); with ned_csv (--frames with
+    axes = "ned") the CSV is already NED / FRD and is sent as it is."""
     d = math.radians
+    if ned_csv:
+        return {
+            "x": float(row["x_mm"]) / 1000, "y": float(row["y_mm"]) / 1000, "z": float(row["z_mm"]) / 1000,
+            "roll": d(float(row["roll_deg"])), "pitch": d(float(row["pitch_deg"])), "yaw": wrap(d(float(row["yaw_deg"]))),
+            "var": {0: (float(row["sigma_x_mm"]) / 1000) ** 2, 6: (float(row["sigma_y_mm"]) / 1000) ** 2,
+                    11: (float(row["sigma_z_mm"]) / 1000) ** 2, 20: d(float(row["sigma_yaw_deg"])) ** 2},
+            "time_usec": (int(row["t_host_ns"]) + (int(row["t_host_end_ns"]) - int(row["t_host_ns"])) // 2) // 1000,
+            "quality": int(row["quality"]),
+        }
     return {
         "x": float(row["y_mm"]) / 1000, "y": float(row["x_mm"]) / 1000, "z": -float(row["z_mm"]) / 1000,
         "roll": d(float(row["roll_deg"])), "pitch": -d(float(row["pitch_deg"])),
@@ -199,7 +209,8 @@ def close(a, b, tol):
     return abs(a - b) <= tol
 
 
-def run_case(args, case, message, sysid, frame, chunks, calib):
+def run_case(args, case, message, sysid, frame, chunks, calib, frames_toml=None, link=None):
+    """link: the transport (the case's name unless given): udpout, udp or serial."""
     print("case %s %s sysid %d %s" % (case, message, sysid, frame), file=sys.stderr)
     work = os.path.join(args.work, case)
     os.makedirs(work, exist_ok=True)
@@ -208,13 +219,15 @@ def run_case(args, case, message, sysid, frame, chunks, calib):
         os.unlink(fifo)
     os.mkfifo(fifo)
     fixes_path = os.path.join(work, "fixes.csv")
-    client = Client(case)
+    client = Client(link or case)
     cmd = [args.vlp, "live", "--candump-file", fifo, "--calib", calib, "--out", fixes_path, "--mavlink", client.url,
            "--mavlink-message", message]
     if sysid != 1:
         cmd += ["--mavlink-sysid", str(sysid)]
     if frame != "local_frd":
         cmd += ["--mavlink-frame", frame]
+    if frames_toml:
+        cmd += ["--frames", frames_toml]
     stderr_path = os.path.join(work, "stderr.txt")
     with open(stderr_path, "w") as err:
         vlp = subprocess.Popen(cmd, stderr=err)
@@ -246,16 +259,19 @@ def run_case(args, case, message, sysid, frame, chunks, calib):
 
     rows = read_fixes(fixes_path)
     check(len(rows) == WINDOWS, "%s: %d fixes CSV rows, want %d" % (case, len(rows), WINDOWS))
-    want = [expected_pose(r) for r in rows if located(r)]
+    want = [expected_pose(r, frames_toml is not None) for r in rows if located(r)]
     check([int(r["window"]) for r in rows if not located(r)] == [NO_FIX],
           "%s: windows without a fix %s, want [%d]" % (case, [r["window"] for r in rows if not located(r)], NO_FIX))
 
     name = "ODOMETRY" if message == "odometry" else "VISION_POSITION_ESTIMATE"
     got = [m for _, m in messages if m.get_type() == name]
     check(len(got) == len(want), "%s: %d %s, want one per located window (%d)" % (case, len(got), name, len(want)))
-    # docs/mavlink.md: the low byte of calib.toml's CRC-16/CCITT-FALSE (no frames.toml here).
-    with open(calib, "rb") as f:
-        reset = binascii.crc_hqx(f.read(), 0xFFFF) & 0xFF
+    # docs/mavlink.md: the low byte of the CRC-16/CCITT-FALSE of calib.toml, then frames.toml.
+    site = b""
+    for path in [calib] + ([frames_toml] if frames_toml else []):
+        with open(path, "rb") as f:
+            site += f.read()
+    reset = binascii.crc_hqx(site, 0xFFFF) & 0xFF
     for i, (m, w) in enumerate(zip(got, want)):
         at = "%s: %s %d: " % (case, name, i)
         t = m.time_usec if name == "ODOMETRY" else m.usec
@@ -347,6 +363,12 @@ def main():
     run_case(args, "udpout", "odometry", 1, "local_frd", chunks, calib)
     run_case(args, "udp", "vision_position_estimate", 42, "local_frd", chunks, calib)
     run_case(args, "serial", "odometry", 1, "local_ned", chunks, calib)
+    # --frames with NED output axes, an offset origin, a yaw and a lever arm: the body pose goes out as it is.
+    frames_toml = os.path.join(args.work, "frames.toml")
+    with open(frames_toml, "w") as f:
+        f.write('[output]\naxes = "ned"\norigin_site_mm = [250.0, -400.0, 0.0]\nyaw_deg = 30.0\n'
+                '[mount]\nlever_arm_mm = [120.0, 0.0, 45.0]\nrotation_deg = [0.0, 0.0, 0.0]\n')
+    run_case(args, "frames", "odometry", 1, "local_ned", chunks, calib, frames_toml, link="udpout")
     print("mavlink_live_test: %.1f s, %d failures" % (time.monotonic() - start, len(failures)), file=sys.stderr)
     return 1 if failures else 0
 
