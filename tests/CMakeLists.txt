@@ -1,12 +1,20 @@
 # Tests mirror the source tree: tests/core/<module> for include/vlp/<module>,
 # tests/host/<module> for host/<module>, tests/firmware for firmware/.
+# VM_ONLY: gtest patterns (Suite.Test) that need the kernel VM's devices
+# (vcan, gpio-sim): left out of this host's ctest, where they could only
+# skip; tests/kernel runs the whole binary in the VM, where a skip fails.
 function(vlp_add_gtest name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;VM_ONLY" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} vlp_test_support GTest::gtest GTest::gtest_main)
   # Test binaries are not bin/vlp: point them at the staged data (data_dir.h).
   add_dependencies(${name} vlp_data)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "VLP_DATA_DIR=${VLP_DATA_STAGE}")
+  set(_filter "")
+  if(ARG_VM_ONLY)
+    list(JOIN ARG_VM_ONLY ":" _patterns)
+    set(_filter TEST_FILTER "-${_patterns}")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 ${_filter} PROPERTIES ENVIRONMENT "VLP_DATA_DIR=${VLP_DATA_STAGE}")
 endfunction()
 
 add_subdirectory(support)

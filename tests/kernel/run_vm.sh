@@ -12,6 +12,7 @@
 # Debian's python3.11 and its standard library).
 # Anything missing is an error, never a skip: tools/install-deps installs it.
 set -euo pipefail
+fail() { echo "kernel-vm: error: $*" >&2; exit 1; }
 here=$(cd "$(dirname "$0")" && pwd)
 cache_root=$1 out=$2 vlp=$3 live_tests=$4 board_tests=$5 probe=$6 make_data=$7 venv=$8
 python=/usr/bin/python3.11
@@ -20,7 +21,6 @@ py_packages="can cantools bitstruct textparser wrapt packaging crccheck typing_e
 for p in $py_packages; do [ -e "$site/$p" ] || fail "$site/$p missing (tools/install-deps makes the .venv)"; done
 [ -x $python ] || fail "$python missing"
 
-fail() { echo "kernel-vm: error: $*" >&2; exit 1; }
 for tool in qemu-system-x86_64 cpio gzip make modprobe canplayer candump cansend gpioset gpiomon gpioget \
             /usr/sbin/ip /bin/busybox ldd xz; do
   command -v "$tool" >/dev/null || fail "$tool not found (tools/install-deps installs the kernel-VM packages)"

@@ -129,7 +129,8 @@ foreach(case IN LISTS _vboard_cases)
                    --svd ${PROJECT_SOURCE_DIR}/third_party/svd/STM32G474.svd.xz --readme ${PROJECT_SOURCE_DIR}/firmware/README.md
                    --vlp ${VLP_HOST_BUILD}/bin/vlp --make-capture ${VLP_HOST_BUILD}/tests/firmware/make_capture
                    --capture "${cap}" --config "${cfg}" --work ${CMAKE_CURRENT_BINARY_DIR}/vboard_${name}
-                   --expect ${expect} ${extra})
+                   --expect ${expect} --dbc ${PROJECT_SOURCE_DIR}/firmware/can/vlp.dbc
+                   --dbc-python ${PROJECT_SOURCE_DIR}/.venv/bin/python ${extra})
   if(n GREATER 4)
     set_tests_properties(firmware_stm32g474_virtual_board_${name} PROPERTIES PASS_REGULAR_EXPRESSION
       "FAIL: ([^\n]*decode[^\n]*exited|the board sent windows up to|[^\n]*rows differ|the virtual board sent no window)")

@@ -11,6 +11,7 @@ board passes (tests/firmware/fw_case.py, whose helpers this reuses).
                  --work DIR --expect same|overrun [--clip-bits N] [--flip P.R.F]
 """
 import argparse
+import csv
 import json
 import os
 import subprocess
@@ -36,6 +37,8 @@ def main():
     p.add_argument("--expect", choices=["same", "overrun"], required=True)
     p.add_argument("--clip-bits", type=int)
     p.add_argument("--flip")
+    p.add_argument("--dbc", help="firmware/can/vlp.dbc: the CAN log is checked with cantools too (dbc_check.py)")
+    p.add_argument("--dbc-python", help="the python with cantools and python-can (the project's .venv)")
     args = p.parse_args()
     for tool in (args.vlp, args.make_capture):
         if not os.access(tool, os.X_OK):
@@ -101,6 +104,17 @@ def main():
         if int(tail["overruns_total"]) or int(tail["dropped_frames"]):
             sys.exit("FAIL: %s: overruns %s, dropped frames %s" % (name, tail["overruns_total"], tail["dropped_frames"]))
         print("PASS: %s: %d rows (%d windows) equal vlp replay field for field" % (name, len(rows), done + 1))
+    if args.dbc:
+        # Real clients on the G474's own CAN frames: python-can reads the log,
+        # cantools decodes every frame strictly against the DBC, each sent
+        # window's rows once (the board's clock stamps the log: no capture-time check).
+        want_csv = os.path.join(args.work, "sent_reference.csv")
+        with open(want_csv, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=list(ref[0].keys()), lineterminator="\n")
+            w.writeheader()
+            w.writerows(want)
+        r = run([args.dbc_python or sys.executable, os.path.join(HERE, "..", "dbc_check.py"), args.dbc, can, want_csv])
+        print(r.stdout.strip())
     if args.clip_bits:
         window = int(dict(w.split("=", 1) for w in words if "=" in w).get("window", "10000"))
         fw_case.check_clipped(capture, args.clip_bits, window, fw)

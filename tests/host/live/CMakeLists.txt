@@ -1,5 +1,6 @@
 vlp_add_gtest(live_tests SOURCES live_test_data.cpp live_pipeline_test.cpp sources_test.cpp capture_stamp_test.cpp
-              LIBS vlp_live util)
+              LIBS vlp_live util
+              VM_ONLY SocketCanSource.LoopbackIsNotACanInterface SocketCanSource.VcanRoundTripThroughThePipeline)
 if(TARGET vlp_gpiod)
   vlp_add_gtest(live_board_tests SOURCES board_test.cpp LIBS vlp_gpiod)
 endif()
