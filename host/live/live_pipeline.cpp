@@ -30,6 +30,7 @@ void LivePipeline::Header() {
 
 void LivePipeline::TakeCanFrame(const protocol::CanFrame& frame, const std::string& where, int64_t arrival_ns) {
   arrival_ns_ = arrival_ns;
+  ++stats_.can_frames;
   can_.Feed(frame, [&](const protocol::DecodedFrame& d) { TakeDecoded(d, where); });
 }
 
@@ -60,12 +61,12 @@ void LivePipeline::TakeLostFrames(uint64_t total, const std::string& where) {
   stats_.host_lost_frames = total;
 }
 
-void LivePipeline::Finish() {
-  can_.Finish([&](const protocol::DecodedFrame& d) { TakeDecoded(d, "end of input"); });
+void LivePipeline::Finish(const std::string& where) {
+  can_.Finish([&](const protocol::DecodedFrame& d) { TakeDecoded(d, where); });
   if (uart_.pending() > 0) {
     protocol::DecodedFrame d;
     d.status = protocol::DecodeStatus::kTruncated;
-    TakeDecoded(d, std::to_string(uart_.pending()) + " bytes after the last delimiter");
+    TakeDecoded(d, where + ": " + std::to_string(uart_.pending()) + " bytes after the last delimiter");
   }
 }
 
@@ -189,7 +190,9 @@ void LivePipeline::WriteSummary(std::ostream& out) const {
     reasons += (reasons.empty() ? "" : ", ") + std::to_string(s.malformed_input) + " not a frame";
   if (!reasons.empty()) out << " (" << reasons << ")";
   out << ", " << s.frames.missing_frames << " frames missing (sequence gaps), " << s.host_lost_frames
-      << " frames lost unread by the host, " << s.frames.duplicates << " duplicate frames, "
+      << " frames lost unread by the host, ";
+  if (s.can_frames > 0) out << s.can_frames << " CAN frames received, ";
+  out << s.frames.duplicates << " duplicate frames, "
       << s.frames.restarts << " sequence restarts, " << s.frames.before_config
       << " window reports before a stream config, " << s.bad_windows << " windows with unknown or repeated emitters, "
       << s.repeated_windows << " repeated windows, "

@@ -33,22 +33,19 @@ StopReason Loop(FrameSource& source, LivePipeline& pipeline, const RunLimits& li
   SourceData data;
   // Host-side losses are checked when idle and at the end, not per frame.
   auto check_lost = [&](const std::string& where) { pipeline.TakeLostFrames(source.lost_frames(), where); };
+  // A stop cuts the stream: what was received of an incomplete window is counted too.
+  auto stop = [&](StopReason reason) {
+    check_lost("at stop");
+    pipeline.Finish("at stop");
+    return reason;
+  };
   for (;;) {
-    if (limits.stop != nullptr && limits.stop->load()) {
-      check_lost("at stop");
-      return StopReason::kInterrupted;
-    }
-    if (pipeline.done()) {
-      check_lost("at stop");
-      return StopReason::kMaxWindows;
-    }
+    if (limits.stop != nullptr && limits.stop->load()) return stop(StopReason::kInterrupted);
+    if (pipeline.done()) return stop(StopReason::kMaxWindows);
     auto wait = kPollInterval;
     if (limits.duration_s > 0) {
       const auto left = start + duration - Clock::now();
-      if (left <= Clock::duration::zero()) {
-        check_lost("at stop");
-        return StopReason::kDuration;
-      }
+      if (left <= Clock::duration::zero()) return stop(StopReason::kDuration);
       wait = std::min(wait, std::chrono::duration_cast<std::chrono::milliseconds>(left) + std::chrono::milliseconds(1));
     }
     switch (source.Next(wait, data)) {

@@ -190,9 +190,11 @@ wait_quiet /tmp/can.csv 60
 stop_live INT
 sent=$(wc -l < $D/burst.log)
 lost=$(sed -n 's/.* \([0-9]*\) frames lost unread by the host.*/\1/p' /tmp/can.err)
+received=$(sed -n 's/.* \([0-9]*\) CAN frames received.*/\1/p' /tmp/can.err)
 check "exit status 0" [ "$LIVE_RC" = 0 ]
 check "the loss is warned" grep -q "frames lost unread (the socket's receive queue was full" /tmp/can.err
 check "the summary counts $lost of $sent frames lost" [ "${lost:-0}" -gt 0 ]
+check "received $received + lost $lost = sent $sent" [ $((${received:-0} + ${lost:-0})) = "$sent" ]
 show /tmp/can.err
 end
 
@@ -222,16 +224,23 @@ stamp_case() {  # stamp_case NAME EXPECTED_KIND [vlp live options]
   # loaded TCG host some take longer); the others only within 1 ms + their uncertainty.
   # Under TCG an edge can also reach the listener after its window's frames: that fix
   # is then stamped (and labelled) by arrival, which is right; one of 30 may be.
+  # Arrival stamps (no epoch line) cannot be that close: the frames leave 3 ms after their
+  # window's end and the stamp takes off only the assumed 1 ms, so every one must lag the truth.
   awk -F, -v kind=$kind 'NR == FNR { if (FNR > 1) { truth[$1] = $2; hw[$1] = $3 / 1e6 } next }
-    FNR > 1 { n++; if ($NF != kind) { bad++; next } d = ($(NF-2) - truth[$1]) / 1e6; if (d < 0) d = -d; lat += $(NF-1)
+    FNR > 1 { n++; if ($NF != kind) { bad++; next } d = ($(NF-2) - truth[$1]) / 1e6; if (d <= 0) early++; if (d < 0) d = -d; lat += $(NF-1)
               if (hw[$1] < 0.25) { tight++; if (d > max) max = d } else if (d - hw[$1] > loose) loose = d - hw[$1] }
-    END { printf "%d fixes, %d not %s; %d with a tight truth: max |t_host_end - truth| %.3f ms; others %.3f ms beyond their uncertainty; mean latency %.3f ms\n",
-                 n, bad, kind, tight, max, loose, lat / (n - bad)
-          exit !(n == 30 && bad <= (kind == "epoch") && (kind != "epoch" || (tight >= 3 && max < 1.0 && loose < 1.0))) }' \
+    END { printf "%d fixes, %d not %s; %d with a tight truth: max |t_host_end - truth| %.3f ms; others %.3f ms beyond their uncertainty; %d not after the truth; mean latency %.3f ms\n",
+                 n, bad, kind, tight, max, loose, early, lat / (n - bad)
+          exit !(n == 30 && bad <= (kind == "epoch") &&
+                 (kind == "epoch" ? tight >= 3 && max < 1.0 && loose < 1.0 : early == 0)) }' \
     /tmp/truth.csv /tmp/stamp.csv > /tmp/stamp.out
   rc=$?
   cat /tmp/stamp.out
-  check "stamps ($kind) within 1 ms of the truth" [ $rc = 0 ]
+  if [ $kind = epoch ]; then
+    check "stamps (epoch) within 1 ms of the truth" [ $rc = 0 ]
+  else
+    check "stamps (arrival) all after the truth (the frames' lag, not the capture time)" [ $rc = 0 ]
+  fi
   [ $OK = 1 ] || { show /tmp/stamp.err; head -5 /tmp/stamp.csv; head -5 /tmp/truth.csv; }
   end
 }

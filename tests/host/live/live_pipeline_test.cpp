@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+
 #include <sstream>
 
 #include "live_test_data.h"
@@ -337,6 +339,50 @@ TEST(LivePipeline, EverySinkGetsEveryWrittenWindowInOrderThenOneFinish) {
     // The same lines as the CSV, header aside.
     EXPECT_EQ(s->lines, out.str().substr(out.str().find('\n') + 1));
   }
+}
+
+// A source that asks the run to stop (as SIGINT does) after n frames.
+class StoppingSource : public FrameSource {
+ public:
+  StoppingSource(const std::string& log, size_t frames_before_stop, std::atomic<bool>* stop)
+      : file_(log), left_(frames_before_stop), stop_(stop) {}
+  const std::string& name() const override { return file_.name(); }
+  SourceEvent Next(std::chrono::milliseconds timeout, SourceData& data) override {
+    if (left_ == 0) {
+      stop_->store(true);
+      return SourceEvent::kTimeout;
+    }
+    --left_;
+    return file_.Next(timeout, data);
+  }
+
+ private:
+  CandumpFileSource file_;
+  size_t left_;
+  std::atomic<bool>* stop_;
+};
+
+TEST(LiveRun, AStopCountsTheWindowItCut) {
+  const calib::Calibration site = Site(2);
+  const std::string path = test_support::WriteTemp(
+      "stop.log", test_support::CandumpLog(test_support::Config(2), test_support::Windows(site, 5), false));
+  std::atomic<bool> stop{false};
+  StoppingSource source(path, 3 + 7 * 3 + 2, &stop);  // config, 3 windows of 7 frames, 2 frames of the 4th
+  LiveOptions options;
+  options.locate.height_mm = site.plane_z_mm;
+  std::ostringstream out, warn;
+  LivePipeline pipeline(source.name(), site, options, out, warn);
+  RunLimits limits;
+  limits.stop = &stop;
+  EXPECT_EQ(RunLive(source, pipeline, limits), StopReason::kInterrupted);
+  EXPECT_EQ(pipeline.windows_written(), 3u);
+  // Every frame received is accounted for: the cut window is a truncated frame.
+  EXPECT_EQ(pipeline.stats().frames.by_status[static_cast<size_t>(protocol::DecodeStatus::kTruncated)], 1u);
+  EXPECT_EQ(pipeline.stats().can_frames, 3u + 7 * 3 + 2);
+  std::ostringstream summary;
+  pipeline.WriteSummary(summary);
+  EXPECT_NE(summary.str().find("26 CAN frames received"), std::string::npos) << summary.str();
+  EXPECT_NE(warn.str().find("at stop"), std::string::npos) << warn.str();
 }
 
 TEST(LivePipeline, SinksAreFinishedAtMaxWindowsToo) {

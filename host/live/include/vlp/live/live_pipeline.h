@@ -61,6 +61,7 @@ struct LiveStats {
   uint32_t dropped_frames = 0;     // frames the firmware could not send (its counter, latest)
   size_t skipped_bytes = 0;        // bytes of a cut first packet (joined_mid_stream)
   uint64_t host_lost_frames = 0;   // frames the host dropped unread (socket receive queue full)
+  uint64_t can_frames = 0;         // CAN frames received (with host_lost_frames: what the bus carried)
   std::string first_no_fix;        // "window N: why" of the first window not located (locate::WhyNotLocated)
 };
 
@@ -76,8 +77,10 @@ class LivePipeline {
   void TakeMalformed(const std::string& where);
   // The source's count of frames lost unread (FrameSource::lost_frames); warns when it grows.
   void TakeLostFrames(uint64_t total, const std::string& where);
-  // End of input: a window or UART packet still incomplete is a truncated frame.
-  void Finish();
+  // End of input, or a stop (where: "at stop"): a window or UART packet
+  // still incomplete is a truncated frame, so that what was received is all
+  // counted (written, rejected or lost).
+  void Finish(const std::string& where = "end of input");
   // The run is over (any StopReason): every sink's Finish(), once.
   void FinishSinks();
 
