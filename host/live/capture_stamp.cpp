@@ -41,6 +41,24 @@ CaptureStamp StampWindow(const EpochEdges* edges, int64_t arrival_ns, int64_t wi
   return s;
 }
 
+CaptureStamp CaptureStamper::Stamp(const EpochEdges* edges, int64_t arrival_ns, int64_t window_ns,
+                                   uint64_t window_index) {
+  CaptureStamp s = StampWindow(edges, arrival_ns, window_ns);
+  if (s.kind != CaptureStamp::Kind::kEpoch) {
+    if (have_last_ && window_index > last_window_ + 16) have_last_ = false;
+    return s;
+  }
+  if (have_last_ && window_index > last_window_) {
+    const int64_t expected = last_edge_ns_ + static_cast<int64_t>(window_index - last_window_) * window_ns;
+    const int64_t off = s.end_ns > expected ? s.end_ns - expected : expected - s.end_ns;
+    if (off > window_ns / 2) return StampWindow(nullptr, arrival_ns, window_ns);  // another window's edge
+  }
+  have_last_ = true;
+  last_window_ = window_index;
+  last_edge_ns_ = s.end_ns;
+  return s;
+}
+
 std::string FormatCaptureStamp(const CaptureStamp& s) {
   if (s.kind == CaptureStamp::Kind::kNone) return ",,,,none";
   char text[96];

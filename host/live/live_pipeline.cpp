@@ -166,7 +166,7 @@ void LivePipeline::WriteFix(const protocol::StreamConfig& config, const protocol
     options_.epochs->Drain();
     edges = &options_.epochs->edges();
   }
-  const CaptureStamp stamp = StampWindow(edges, arrival_ns_, window_ns);
+  const CaptureStamp stamp = stamper_.Stamp(edges, arrival_ns_, window_ns, fix.window);
   line.insert(line.size() - 1, FormatCaptureStamp(stamp));
   out_ << line << std::flush;
   if (options_.sinks.empty()) return;

@@ -55,6 +55,29 @@ TEST(CaptureStamp, EdgeAfterAGapStartsOneWindowEarlier) {
   EXPECT_EQ(s.start_ns, 1000 * kMs);
 }
 
+TEST(CaptureStamper, ALateFrameDoesNotTakeTheNextWindowsEdge) {
+  EpochEdges edges;
+  CaptureStamper stamper;
+  for (int64_t w = 0; w < 3; ++w) edges.Add((1000 + 10 * w) * kMs);  // windows 0, 1, 2 end at 1000, 1010, 1020
+  // Window 0 on time; window 1's frame 4 ms late, after window 2's edge: the
+  // latest edge before it (1020, 2 ms old) is window 2's, not window 1's.
+  EXPECT_EQ(stamper.Stamp(&edges, 1001 * kMs, 10 * kMs, 0).end_ns, 1000 * kMs);
+  EXPECT_EQ(StampWindow(&edges, 1022 * kMs, 10 * kMs).end_ns, 1020 * kMs);  // alone, it would
+  const CaptureStamp late = stamper.Stamp(&edges, 1022 * kMs, 10 * kMs, 1);
+  EXPECT_EQ(late.kind, CaptureStamp::Kind::kArrival);
+  // Window 2's own frame: its edge, as expected from window 0's.
+  const CaptureStamp next = stamper.Stamp(&edges, 1023 * kMs, 10 * kMs, 2);
+  EXPECT_EQ(next.kind, CaptureStamp::Kind::kEpoch);
+  EXPECT_EQ(next.end_ns, 1020 * kMs);
+  // Long without an epoch stamp, the expectation goes (the clocks drift):
+  // a window far later pairs afresh.
+  for (uint64_t w = 3; w < 30; ++w) stamper.Stamp(nullptr, (1000 + 10 * static_cast<int64_t>(w)) * kMs, 10 * kMs, w);
+  edges.Add(1307 * kMs);  // 7 ms from where window 2 would put it: kept, the expectation would refuse it
+  const CaptureStamp fresh = stamper.Stamp(&edges, 1308 * kMs, 10 * kMs, 30);
+  EXPECT_EQ(fresh.kind, CaptureStamp::Kind::kEpoch);
+  EXPECT_EQ(fresh.end_ns, 1307 * kMs);
+}
+
 class FakeEdges : public RisingEdgeInput {
  public:
   explicit FakeEdges(std::deque<std::chrono::nanoseconds> edges) : edges_(std::move(edges)) {}

@@ -106,6 +106,7 @@ class LivePipeline {
   protocol::UartDeframer uart_;
   size_t byte_offset_ = 0;
   int64_t arrival_ns_ = 0;  // of the input being decoded
+  CaptureStamper stamper_;
   bool first_packet_ = true;
   LiveStats stats_;
   bool have_counters_ = false;
