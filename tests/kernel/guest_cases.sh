@@ -104,10 +104,24 @@ for kind in classic fd; do
 done
 
 # A real client on the other side: python-can sends what cantools encodes from the DBC.
+# vlp live reads those frames off the socket too: the same fixes and counts
+# as `vlp live --candump-file` of python-can's own recording of them.
 begin python_can_dbc
+start_live
 PYTHONPATH=/kt/py python3 /kt/guest_python_can.py $D/vlp.dbc $VLP > /tmp/py.out 2>&1; rc=$?
 cat /tmp/py.out
 check "vlp decode prints what the DBC says" [ $rc = 0 ]
+wait_lines /tmp/can.csv 30 13
+stop_live INT
+$VLP live --candump-file /tmp/python_can.log --calib $CALIB --out /tmp/file.csv 2>/tmp/file.err
+unstamp /tmp/file.csv > /tmp/file.pos; unstamp /tmp/can.csv > /tmp/can.pos
+check "vlp live --can read the 12 windows python-can sent" [ "$(wc -l < /tmp/can.pos)" = 13 ]
+check "the same fixes as the recording's" cmp /tmp/file.pos /tmp/can.pos
+summary /tmp/file.err > /tmp/file.sum; summary /tmp/can.err > /tmp/can.sum
+check "summary counts equal" cmp /tmp/file.sum /tmp/can.sum
+check "nothing rejected or missing" grep -q "0 frames rejected, 0 frames missing" /tmp/can.sum
+[ $OK = 1 ] || { show /tmp/file.err; show /tmp/can.err; }
+cat /tmp/can.sum
 end
 
 begin interface_down
