@@ -222,10 +222,32 @@ void FlushStdout() {
     throw Error("stdout", "write failed" + (e != 0 ? ": " + ErrnoText(e) : std::string()));
 }
 
-void WriteTextFile(const std::string& path, const std::string& text) {
-  OutputFile out(path);
+void WriteTextFile(const std::string& path, const std::string& text, const std::vector<std::string>& inputs) {
+  OutputFile out(path, inputs);
   out.stream() << text;
   out.Commit();
+}
+
+void CreateOutputDir(const std::string& dir, const std::vector<std::string>& inputs) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status status = fs::status(dir, ec);  // through a symlink
+  if (fs::exists(status) && !fs::is_directory(status)) throw Error(dir, "is not a directory");
+  if (!fs::exists(status)) {
+    fs::create_directories(dir, ec);
+    if (ec) throw Error(dir, "cannot create directory: " + ec.message());
+    return;  // a new folder holds nothing
+  }
+  fs::directory_iterator entries(dir, ec);
+  if (ec) throw Error(dir, "cannot list: " + ec.message());
+  for (const fs::directory_entry& entry : entries) {
+    for (const std::string& input : inputs) {
+      std::error_code same_ec;  // a missing input or a dangling link is no input
+      if (!fs::equivalent(entry.path(), input, same_ec)) continue;
+      const std::string also = entry.path().string() == input ? "" : ", the same file as " + input;
+      throw Error(dir, "holds an input of this run (" + entry.path().string() + also + "); write the outputs elsewhere");
+    }
+  }
 }
 
 }  // namespace vlp

@@ -30,6 +30,7 @@ struct Options {
   std::string reference_dir = vlp::DataPath("reference");
   bool plots = true;
   double snr_band_hz = 500.0;  // Table 4: band the printed SNR refers to
+  std::vector<std::string> inputs;  // what the run reads (Register's callback): no output may be one
 };
 
 void AddCommon(CLI::App* sub, const std::shared_ptr<Options>& o, int default_trials) {
@@ -46,13 +47,6 @@ void AddCommon(CLI::App* sub, const std::shared_ptr<Options>& o, int default_tri
       ->capture_default_str();
 }
 
-std::filesystem::path OutDir(const Options& o) {
-  std::error_code ec;
-  std::filesystem::create_directories(o.out, ec);
-  if (ec) throw vlp::Error(o.out, "cannot create directory: " + ec.message());
-  return o.out;
-}
-
 struct NoiseTable {
   const char* table;  // table2: `vlp reproduce multiple-access-table2`
   const char* csv;      // seed000_table2_fdma_iq_10bit.csv
@@ -60,6 +54,8 @@ struct NoiseTable {
   Technique technique;
   int bits;
 };
+
+const char* const kTable4Csv = "seed000_table4_fdma_iq_sim_3emitters.csv";
 
 const NoiseTable kNoiseTables[] = {
     {"table2", "seed000_table2_fdma_iq_10bit.csv", "Table 2: FDMA-IQ, 10 bits", Technique::kIq, 10},
@@ -84,17 +80,20 @@ Table DropFirstColumn(Table t) {
   return t;
 }
 
-void WriteText(const std::filesystem::path& p, const std::string& text) { vlp::WriteTextFile(p.string(), text); }
+void WriteText(const std::filesystem::path& p, const std::string& text, const Options& o) {
+  vlp::WriteTextFile(p.string(), text, o.inputs);
+}
+
+std::string PlotScript() { return vlp::DataPath("scripts/plot_multiple_access.py"); }
 
 void Plot(const Options& o) {
-  if (!o.plots) return;
-  const std::string cmd = "/usr/bin/python3 '" + vlp::DataPath("scripts/plot_multiple_access.py") + "' '" + o.out + "'";
+  const std::string cmd = "/usr/bin/python3 '" + PlotScript() + "' '" + o.out + "'";
   if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "vlp: warning: plotting failed (%s)\n", cmd.c_str());
 }
 
 // Runs one of Tables 2/A1-A7; returns its markdown section.
 std::string RunNoiseTable(const NoiseTable& nt, const Options& o, double* seconds) {
-  const auto dir = OutDir(o);
+  const std::filesystem::path dir = o.out;
   NoiseExperimentConfig cfg;
   cfg.technique = nt.technique;
   cfg.bits = nt.bits;
@@ -108,9 +107,9 @@ std::string RunNoiseTable(const NoiseTable& nt, const Options& o, double* second
   std::vector<std::string> keys;
   for (int p = 1; p <= 10; ++p) keys.push_back(std::to_string(p));
   const Table ours = MakeTable("position_index", SnrColumns(cfg.snr_dbhz, "dBHz"), keys, res.cells);
-  WriteTable((dir / nt.csv).string(), ours);
+  WriteTable((dir / nt.csv).string(), ours, o.inputs);
   if (!res.points.empty()) {
-    vlp::OutputFile out((dir / ("seed000_fig14_points_" + std::to_string(nt.bits) + "bit.csv")).string());
+    vlp::OutputFile out((dir / ("seed000_fig14_points_" + std::to_string(nt.bits) + "bit.csv")).string(), o.inputs);
     std::ostream& f = out.stream();
     f << "position_index,snr_dbhz,true_x_mm,true_y_mm,x_mm,y_mm\n";
     for (const auto& p : res.points) f << p.position << ',' << p.snr << ',' << p.true_x << ',' << p.true_y << ',' << p.x << ',' << p.y << '\n';
@@ -131,14 +130,14 @@ std::string RunNoiseTable(const NoiseTable& nt, const Options& o, double* second
   const std::string label = std::string("seed000-") + nt.table;
   std::printf("%s: %d/%d mean cells within 25%% (%d/%d without 57 dBHz), median ratio %.3f, %.1f s\n", label.c_str(),
               all.within, all.cells, no57.within, no57.cells, all.median_ratio, res.seconds);
-  WriteText(dir / (label + "_summary.md"), md.str());
+  WriteText(dir / (label + "_summary.md"), md.str(), o);
   return md.str();
 }
 
 const std::vector<int> kWindows{10, 100, 200, 500, 750, 1000, 2000, 5000, 7500, 10000, 20000, 50000};
 
 std::string RunTable4(const Options& o, double band_hz) {
-  const auto dir = OutDir(o);
+  const std::filesystem::path dir = o.out;
   WindowExperimentConfig cfg;
   cfg.windows = kWindows;
   for (int s = 23; s <= 73; s += 5) cfg.snr_db.push_back(s);
@@ -150,8 +149,8 @@ std::string RunTable4(const Options& o, double band_hz) {
   std::vector<std::string> keys;
   for (int w : kWindows) keys.push_back(std::to_string(w));
   const Table ours = MakeTable("window_samples", SnrColumns(cfg.snr_db, "dB"), keys, res.cells);
-  WriteTable((dir / "seed000_table4_fdma_iq_sim_3emitters.csv").string(), ours);
-  const Table paper = ReadTable(o.reference_dir + "/seed000_table4_fdma_iq_sim_3emitters.csv");
+  WriteTable((dir / kTable4Csv).string(), ours, o.inputs);
+  const Table paper = ReadTable(o.reference_dir + "/" + kTable4Csv);
   const Comparison c = CompareMeans(ours, paper, 0.30, {"10", "100", "200", "500", "750"});
   std::ostringstream md;
   char line[512];
@@ -163,22 +162,22 @@ std::string RunTable4(const Options& o, double band_hz) {
   md << line << c.markdown << "\n";
   std::printf("seed000-table4 (band %.0f Hz): %d/%d mean cells (windows >= 1000) within 30%%, median ratio %.3f, %.1f s\n",
               band_hz, c.within, c.cells, c.median_ratio, res.seconds);
-  WriteText(dir / "seed000-table4_summary.md", md.str());
+  WriteText(dir / "seed000-table4_summary.md", md.str(), o);
   return md.str();
 }
 
 std::string RunMai(const Options& o, int iterations) {
-  const auto dir = OutDir(o);
+  const std::filesystem::path dir = o.out;
   const auto res = RunMaiExperiment(o.trials, iterations, o.seed, o.threads);
   {
-    vlp::OutputFile pic((dir / "seed000_mai_pic.csv").string());
+    vlp::OutputFile pic((dir / "seed000_mai_pic.csv").string(), o.inputs);
     std::ostream& f = pic.stream();
     f << "emitters,bias_no_pic_um_mean,bias_no_pic_um_max,bias_pic_um_mean,bias_pic_um_max\n";
     for (const auto& r : res.rows)
       f << r.emitters << ',' << r.bias_no_pic_um_mean << ',' << r.bias_no_pic_um_max << ',' << r.bias_pic_um_mean << ','
         << r.bias_pic_um_max << '\n';
     pic.Commit();
-    vlp::OutputFile points((dir / "seed000_mai_points.csv").string());
+    vlp::OutputFile points((dir / "seed000_mai_points.csv").string(), o.inputs);
     std::ostream& p = points.stream();
     p << "scenario,emitter,true_x_mm,true_y_mm,x_no_pic_mm,y_no_pic_mm,x_pic_mm,y_pic_mm\n";
     for (const auto& q : res.points)
@@ -209,7 +208,7 @@ std::string RunMai(const Options& o, int iterations) {
   std::printf("seed000-mai: FDMA 3-emitter bias %.3g um; CDMA 2..10 emitters mean bias no-PIC/PIC (um):", res.fdma_three_emitter_bias_um);
   for (const auto& r : res.rows) std::printf(" %d:%.3g/%.3g", r.emitters, r.bias_no_pic_um_mean, r.bias_pic_um_mean);
   std::printf("\n");
-  WriteText(dir / "seed000-mai_summary.md", md.str());
+  WriteText(dir / "seed000-mai_summary.md", md.str(), o);
   return md.str();
 }
 
@@ -272,13 +271,15 @@ std::string RunAll(const Options& o) {
   std::snprintf(line, sizeof line, "Full Table 2 (%d trials x 110 cells) took %.1f s on this machine.\n", o.trials,
                 table2_seconds);
   md += line;
-  WriteText(std::filesystem::path(o.out) / "summary.md", md);
+  WriteText(std::filesystem::path(o.out) / "summary.md", md, o);
   return md;
 }
 
-// `vlp reproduce multiple-access-<table>`, and its old name seed000-<table>.
+// `vlp reproduce multiple-access-<table>`, and its old name seed000-<table>:
+// `run` compares with `reference_csvs` (in --reference-dir) and, with `plots`,
+// is followed by the plots (unless --no-plots).
 void Register(const std::string& table, const std::string& help, int default_trials,
-              std::function<void(const Options&)> run) {
+              const std::vector<std::string>& reference_csvs, bool plots, std::function<void(const Options&)> run) {
   static std::vector<std::unique_ptr<vlp::CommandRegistrar>> keep;
   const std::string name = "multiple-access-" + table;
   keep.push_back(std::make_unique<vlp::CommandRegistrar>("reproduce", name, [=](CLI::App& reproduce) {
@@ -286,8 +287,14 @@ void Register(const std::string& table, const std::string& help, int default_tri
                           vlp::cli::AddOldSubcommandName(reproduce, "seed000-" + table, name)}) {
       auto o = std::make_shared<Options>();
       AddCommon(sub, o, default_trials);
-      sub->callback([o, run] {
-        run(*o);
+      sub->callback([o, run, reference_csvs, plots] {
+        Options run_options = *o;
+        run_options.plots = plots && o->plots;
+        for (const std::string& csv : reference_csvs) run_options.inputs.push_back(o->reference_dir + "/" + csv);
+        if (run_options.plots) run_options.inputs.push_back(PlotScript());
+        vlp::CreateOutputDir(o->out, run_options.inputs);  // before any work
+        run(run_options);
+        if (run_options.plots) Plot(run_options);
         vlp::FlushStdout();
       });
     }
@@ -295,25 +302,19 @@ void Register(const std::string& table, const std::string& help, int default_tri
 }
 
 const bool kRegistered = [] {
+  std::vector<std::string> every_csv{kTable4Csv};
   for (const auto& nt : kNoiseTables) {
     const NoiseTable* t = &nt;
-    Register(nt.table, std::string(nt.title) + " of the multiple-access paper", 100, [t](const Options& o) {
-      RunNoiseTable(*t, o, nullptr);
-      Plot(o);
-    });
+    every_csv.push_back(nt.csv);
+    Register(nt.table, std::string(nt.title) + " of the multiple-access paper", 100, {nt.csv}, true,
+             [t](const Options& o) { RunNoiseTable(*t, o, nullptr); });
   }
-  Register("table4", "Table 4 of the multiple-access paper (3 emitters, IQ, window length x SNR)", 50,
-           [](const Options& o) { RunTable4(o, o.snr_band_hz); });
-  Register("mai", "CDMA MAI bias with/without PIC for 2..10 emitters; FDMA 3-emitter bias", 20,
-           [](const Options& o) {
-             RunMai(o, 1);
-             Plot(o);
-           });
+  Register("table4", "Table 4 of the multiple-access paper (3 emitters, IQ, window length x SNR)", 50, {kTable4Csv},
+           false, [](const Options& o) { RunTable4(o, o.snr_band_hz); });
+  Register("mai", "CDMA MAI bias with/without PIC for 2..10 emitters; FDMA 3-emitter bias", 20, {}, true,
+           [](const Options& o) { RunMai(o, 1); });
   Register("all", "All the multiple-access paper's tables, summary.md and the plots (Figs. 13, 14, 16, 17)", 100,
-           [](const Options& o) {
-             RunAll(o);
-             Plot(o);
-           });
+           every_csv, true, [](const Options& o) { RunAll(o); });
   return true;
 }();
 

@@ -54,8 +54,8 @@ Table ReadTable(const std::string& path) {
   return t;
 }
 
-void WriteTable(const std::string& path, const Table& t) {
-  vlp::OutputFile out(path);
+void WriteTable(const std::string& path, const Table& t, const std::vector<std::string>& inputs) {
+  vlp::OutputFile out(path, inputs);
   std::ostream& f = out.stream();
   for (size_t i = 0; i < t.header.size(); ++i) f << (i ? "," : "") << t.header[i];
   f << '\n';

@@ -17,7 +17,8 @@ struct Table {
 };
 
 Table ReadTable(const std::string& path);  // throws vlp::Error(path, ...)
-void WriteTable(const std::string& path, const Table& t);
+// `inputs`: what the run reads (vlp::OutputFile refuses to write over one).
+void WriteTable(const std::string& path, const Table& t, const std::vector<std::string>& inputs = {});
 
 // rows: for each key, mean/std/max rows.
 Table MakeTable(const std::string& key_column, const std::vector<std::string>& snr_columns,

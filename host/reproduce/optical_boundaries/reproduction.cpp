@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <iterator>
 #include <map>
 #include <memory>
@@ -31,7 +30,6 @@ std::string Format(const char* format, double v) {
   return text;
 }
 
-std::unique_ptr<OutputFile> OpenOut(const std::string& path) { return std::make_unique<OutputFile>(path); }
 
 std::map<std::string, double> ReadHeadline(const std::string& path) {
   const CsvTable t = CsvTable::Read(path);
@@ -69,12 +67,15 @@ void RunReproduction(const ReproductionOptions& o) {
   if (o.points < 1) throw Error("--points", "must be >= 1");
   if (!(o.radius_step_mm > 0 && o.radius_step_mm <= 1000)) throw Error("--radius-step-mm", "must be in (0, 1000]");
   const auto t0 = std::chrono::steady_clock::now();
-  const std::map<std::string, double> paper = ReadHeadline(o.reference_dir + "/seed002_headline_numbers.csv");
+  const std::string reference = o.reference_dir + "/seed002_headline_numbers.csv";
+  const std::vector<std::string> inputs{reference};
+  CreateOutputDir(o.out_dir, inputs);
+  auto open_out = [&](const std::string& path) { return std::make_unique<OutputFile>(path, inputs); };
+  const std::map<std::string, double> paper = ReadHeadline(reference);
   auto paper_value = [&](const std::string& key) {
     const auto it = paper.find(key);
     return it == paper.end() ? NAN : it->second;
   };
-  std::filesystem::create_directories(o.out_dir);
   const std::string dir = o.out_dir + "/";
 
   struct HeadlineRow {
@@ -92,7 +93,7 @@ void RunReproduction(const ReproductionOptions& o) {
   headline.push_back({"snr_at_1m_on_axis", snr_db, "reproduced (eq. 4 at Table 4's point)"});
 
   // Section 5.2: Algorithm 1.
-  auto f = OpenOut(dir + "seed002_section52_mlem.csv");
+  auto f = open_out(dir + "seed002_section52_mlem.csv");
   f->Printf("leds,layout,min_error_mm,best_beam_radius_mm,paper_min_error_mm,ours_over_paper,note\n");
   struct MlemRow {
     Layout layout;
@@ -144,7 +145,7 @@ void RunReproduction(const ReproductionOptions& o) {
     }
   }
 
-  f = OpenOut(dir + "seed002_headline.csv");
+  f = open_out(dir + "seed002_headline.csv");
   f->Printf("quantity,paper,ours,ours_over_paper,status\n");
   for (const auto& r : headline) {
     if (r.status.find(',') != std::string::npos) throw Error(dir + "seed002_headline.csv", "a status with a comma");
@@ -153,7 +154,7 @@ void RunReproduction(const ReproductionOptions& o) {
   }
   f->Commit();
 
-  f = OpenOut(dir + "summary.md");
+  f = open_out(dir + "summary.md");
   f->Printf("# seed002 reproduction: optical boundaries for LED-based IPS\n\n");
   f->Printf(
                "Room 5 m x 5 m (Section 2). Algorithm 1 with %d random points per beam radius (the paper: 100 000), "

@@ -6,17 +6,19 @@
 #include <sstream>
 
 #include "vlp/common/error.h"
+#include "vlp/common/output_file.h"
 #include "vlp/geometry/angle_units.h"
 
 namespace vlp::reproduce::weak_calibration {
 
 GaPeerResult RunGaPeer(const WeakInputs& in, const std::string& script, const std::string& work_dir,
-                       unsigned seed, int max_generations) {
+                       const std::vector<std::string>& run_inputs, unsigned seed, int max_generations) {
   if (in.site.emitters.size() != 2) throw Error(script, "the GA peer handles exactly two emitters");
   const std::string input = work_dir + "/ga_input.txt", output = work_dir + "/ga_output.txt";
   {
-    std::ofstream f(input);
-    if (!f) throw Error(input, "cannot open for writing");
+    // An OutputFile: a failed write is an error, not a truncated input for the script.
+    OutputFile file(input, run_inputs);
+    std::ostream& f = file.stream();
     f.precision(17);
     const auto& s = in.site;
     const double mb = s.misalignment_bound_deg * geometry::kRadiansPerDegree;
@@ -36,6 +38,7 @@ GaPeerResult RunGaPeer(const WeakInputs& in, const std::string& script, const st
         f << "impact " << n << ' ' << (i.emitter == s.emitters[0].id ? 0 : 1) << ' ' << i.x_mm << ' ' << i.y_mm
           << "\n";
     }
+    file.Commit();
   }
   const std::string command = "/usr/bin/python3 '" + script + "' '" + input + "' '" + output + "' --seed " +
                               std::to_string(seed) + " --max-generations " + std::to_string(max_generations);

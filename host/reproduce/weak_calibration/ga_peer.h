@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "scenario.h"
 #include "vlp/calib/calibration_file.h"
@@ -17,8 +18,10 @@ struct GaPeerResult {
   int generations = 0;
 };
 
-// Throws vlp::Error if the script cannot be run or its output is malformed.
+// Writes the script's input and output files into work_dir (neither may be
+// one of `run_inputs`, what the whole run reads). Throws vlp::Error if the
+// script cannot be run or its output is malformed.
 GaPeerResult RunGaPeer(const WeakInputs& inputs, const std::string& script, const std::string& work_dir,
-                       unsigned seed, int max_generations);
+                       const std::vector<std::string>& run_inputs, unsigned seed, int max_generations);
 
 }  // namespace vlp::reproduce::weak_calibration

@@ -1,7 +1,5 @@
 #include "reproduction.h"
 
-#include <sys/stat.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -54,19 +52,41 @@ std::mt19937 RunRng(unsigned seed, int run, int table, int which) {
   return std::mt19937(seq);
 }
 
-std::unique_ptr<OutputFile> OpenOut(const std::string& path) { return std::make_unique<OutputFile>(path); }
+// The paper's tables in --reference-dir; ours have the same names and layouts.
+struct ReferenceTable {
+  const char* name;
+  int key_columns;  // the non-numeric leading columns
+};
+const ReferenceTable kTable2{"seed003_table2_weak_calibration.csv", 2}, kTable3{"seed003_table3_formal_calibration.csv", 2},
+    kTable4{"seed003_table4_rotation.csv", 1}, kTable5{"seed003_table5_mean_error_100runs.csv", 3},
+    kTable6{"seed003_table6_std_error_100runs.csv", 3}, kTable7{"seed003_table7_nine_points.csv", 2};
+
+// What the run reads: no output may be one of them.
+std::vector<std::string> Inputs(const ReproductionOptions& o) {
+  std::vector<std::string> inputs;
+  for (const ReferenceTable& t : {kTable2, kTable3, kTable4, kTable5, kTable6, kTable7})
+    inputs.push_back(o.reference_dir + "/" + t.name);
+  for (const std::string* script : {&o.ga_script, &o.plot_script})
+    if (!script->empty()) inputs.push_back(*script);
+  return inputs;
+}
+
+std::unique_ptr<OutputFile> OpenOut(const std::string& path, const std::vector<std::string>& inputs) {
+  return std::make_unique<OutputFile>(path, inputs);
+}
 
 // Paper values keyed by the non-numeric leading columns, e.g. "2-4,calculated,1".
-std::map<std::string, std::vector<double>> ReadReference(const std::string& path, int key_columns) {
+std::map<std::string, std::vector<double>> ReadReference(const std::string& dir, const ReferenceTable& table) {
+  const std::string path = dir + "/" + table.name;
   std::map<std::string, std::vector<double>> values;
   std::ifstream probe(path);
   if (!probe) return values;
   const CsvTable t = CsvTable::Read(path);
   for (size_t r = 0; r < t.num_rows(); ++r) {
     std::string key;
-    for (int k = 0; k < key_columns; ++k) key += (k ? "," : "") + t.Text(r, k);
+    for (int k = 0; k < table.key_columns; ++k) key += (k ? "," : "") + t.Text(r, k);
     std::vector<double> v;
-    for (size_t c = key_columns; c < t.num_columns(); ++c) v.push_back(t.Number(r, c));
+    for (size_t c = table.key_columns; c < t.num_columns(); ++c) v.push_back(t.Number(r, c));
     values[key] = v;
   }
   return values;
@@ -81,10 +101,13 @@ struct Row {  // one line of the summary's comparison tables
 // Files for trying the commands by hand: `vlp calibrate example/obs.csv --site
 // example/site.toml --out calib.toml`, then `vlp locate example/impacts.csv --calib calib.toml`
 // (compare with example/truth.csv).
-void WriteExample(const Scenario& scenario, const WeakInputs& in, const std::string& dir) {
-  ::mkdir(dir.c_str(), 0755);
-  calib::WriteObservations(dir + "/obs.csv", in.positions);
-  auto f = OpenOut(dir + "/site.toml");
+void WriteExample(const Scenario& scenario, const WeakInputs& in, const std::string& dir,
+                  const std::vector<std::string>& inputs) {
+  CreateOutputDir(dir, inputs);
+  auto obs = OpenOut(dir + "/obs.csv", inputs);
+  calib::WriteObservations(obs->stream(), in.positions);
+  obs->Commit();
+  auto f = OpenOut(dir + "/site.toml", inputs);
   const calib::Site& s = in.site;
   f->Printf("# seed003 example site (emitters measured within +-%g mm)\n[psd]\nlength_x_mm = %g\nlength_y_mm = %g\n\n",
                s.emitters[0].tolerance_mm, s.psd_size_x_mm, s.psd_size_y_mm);
@@ -96,8 +119,8 @@ void WriteExample(const Scenario& scenario, const WeakInputs& in, const std::str
     f->Printf("\n[[emitter]]\nid = \"%s\"\nx_mm = %.3f\ny_mm = %.3f\nz_mm = %.3f\ntolerance_mm = %g\n", e.id.c_str(),
                  e.xyz_mm[0], e.xyz_mm[1], e.xyz_mm[2], e.tolerance_mm);
   f->Commit();
-  auto impacts = OpenOut(dir + "/impacts.csv");
-  auto truth = OpenOut(dir + "/truth.csv");
+  auto impacts = OpenOut(dir + "/impacts.csv", inputs);
+  auto truth = OpenOut(dir + "/truth.csv", inputs);
   impacts->Printf("window,t_s,emitter,frequency_hz,x_mm,y_mm,amplitude,snr_db,flags\n");
   truth->Printf("window,t_s,x_mm,y_mm,z_mm,yaw_deg\n");
   const double frequency[4] = {50e3, 60e3, 70e3, 80e3};
@@ -117,7 +140,8 @@ void WriteExample(const Scenario& scenario, const WeakInputs& in, const std::str
 
 void RunReproduction(const ReproductionOptions& o) {
   if (o.runs < 1) throw Error("--runs", "must be >= 1");
-  ::mkdir(o.out_dir.c_str(), 0755);
+  const std::vector<std::string> inputs = Inputs(o);
+  CreateOutputDir(o.out_dir, inputs);
   const std::string dir = o.out_dir + "/";
   const auto t_start = std::chrono::steady_clock::now();
   Scenario scenario(ScenarioOptions{o.impact_sigma_um, o.psd_pincushion_per_mm2, o.seed});
@@ -203,13 +227,13 @@ void RunReproduction(const ReproductionOptions& o) {
   GaPeerResult ga;
   double ga_error = 0;
   if (!o.ga_script.empty()) {
-    ga = RunGaPeer(peer_inputs, o.ga_script, o.out_dir, o.seed, o.ga_max_generations);
+    ga = RunGaPeer(peer_inputs, o.ga_script, o.out_dir, inputs, o.seed, o.ga_max_generations);
     ga_error = EvaluatePositioning(scenario, ga.calibration, kPairs[0].emitters, HeightMode::kComputed).mean;
     have_ga = true;
   }
 
   // CSVs with the reference layouts.
-  auto f = OpenOut(dir + "seed003_table2_weak_calibration.csv");
+  auto f = OpenOut(dir + kTable2.name, inputs);
   f->Printf("emitters,height,mean_mm,std_mm,max_mm\n");
   for (HeightMode h : kHeights)
     for (const auto& pr : kPairs) {
@@ -217,7 +241,7 @@ void RunReproduction(const ReproductionOptions& o) {
       f->Printf("%s,%s,%.2f,%.2f,%.2f\n", pr.name, HeightName(h), s.mean, s.std, s.max);
     }
   f->Commit();
-  f = OpenOut(dir + "seed003_table3_formal_calibration.csv");
+  f = OpenOut(dir + kTable3.name, inputs);
   f->Printf("emitters,height,mean_mm,std_mm,max_mm\n");
   for (HeightMode h : kHeights)
     for (const auto& pr : kPairs) {
@@ -225,12 +249,12 @@ void RunReproduction(const ReproductionOptions& o) {
       f->Printf("%s,%s,%.2f,%.2f,%.2f\n", pr.name, HeightName(h), s.mean, s.std, s.max);
     }
   f->Commit();
-  f = OpenOut(dir + "seed003_table4_rotation.csv");
+  f = OpenOut(dir + kTable4.name, inputs);
   f->Printf("calibration,mean_deg,std_deg,max_deg\nweak,%.3f,%.3f,%.3f\nformal,%.3f,%.3f,%.3f\n", rot_weak.mean,
                rot_weak.std, rot_weak.max, rot_formal.mean, rot_formal.std, rot_formal.max);
   f->Commit();
-  auto f5 = OpenOut(dir + "seed003_table5_mean_error_100runs.csv");
-  auto f6 = OpenOut(dir + "seed003_table6_std_error_100runs.csv");
+  auto f5 = OpenOut(dir + kTable5.name, inputs);
+  auto f6 = OpenOut(dir + kTable6.name, inputs);
   f5->Printf("emitters,height,case,receiver_sigma_mm,emitter_bound_mm,mean_of_mean_mm,std_of_mean_mm\n");
   f6->Printf("emitters,height,case,receiver_sigma_mm,emitter_bound_mm,mean_of_std_mm,std_of_std_mm\n");
   for (HeightMode h : kHeights)
@@ -244,18 +268,18 @@ void RunReproduction(const ReproductionOptions& o) {
       }
   f5->Commit();
   f6->Commit();
-  f = OpenOut(dir + "seed003_table7_nine_points.csv");
+  f = OpenOut(dir + kTable7.name, inputs);
   f->Printf("emitters,height,mean_of_mean_mm,std_of_mean_mm,mean_of_std_mm,std_of_std_mm\n");
   for (HeightMode h : kHeights)
     f->Printf("2-4,%s,%.2f,%.2f,%.2f,%.2f\n", HeightName(h), Mean(nine_mean[HeightName(h)]),
                  Std(nine_mean[HeightName(h)]), Mean(nine_std[HeightName(h)]), Std(nine_std[HeightName(h)]));
   f->Commit();
-  f = OpenOut(dir + "seed003_peers.csv");
+  f = OpenOut(dir + "seed003_peers.csv", inputs);
   f->Printf("method,mean_error_mm,wall_s\nceres,%.3f,%.6f\n", ceres_error, ceres_wall_s);
   if (have_ga) f->Printf("ga,%.3f,%.6f\n", ga_error, ga.wall_s);
   f->Printf("formal,%.3f,%.6f\n", formal_error, formal_wall_s);
   f->Commit();
-  f = OpenOut(dir + "seed003_fig7_errors.csv");
+  f = OpenOut(dir + "seed003_fig7_errors.csv", inputs);
   f->Printf("series,error_mm\n");
   for (const auto& [name, stats] : std::map<std::string, const ErrorStats*>{
            {"weak calculated height", &table2["2-4,calculated"]}, {"weak known height", &table2["2-4,known"]},
@@ -263,17 +287,16 @@ void RunReproduction(const ReproductionOptions& o) {
     for (double e : stats->errors) f->Printf("%s,%.4f\n", name.c_str(), e);
   f->Commit();
 
-  WriteExample(scenario, peer_inputs, dir + "example");
+  WriteExample(scenario, peer_inputs, dir + "example", inputs);
 
   // Summary with ours / paper.
   std::vector<Row> rows;
-  const std::string ref = o.reference_dir + "/";
-  const auto r2 = ReadReference(ref + "seed003_table2_weak_calibration.csv", 2);
-  const auto r3 = ReadReference(ref + "seed003_table3_formal_calibration.csv", 2);
-  const auto r4 = ReadReference(ref + "seed003_table4_rotation.csv", 1);
-  const auto r5 = ReadReference(ref + "seed003_table5_mean_error_100runs.csv", 3);
-  const auto r6 = ReadReference(ref + "seed003_table6_std_error_100runs.csv", 3);
-  const auto r7 = ReadReference(ref + "seed003_table7_nine_points.csv", 2);
+  const auto r2 = ReadReference(o.reference_dir, kTable2);
+  const auto r3 = ReadReference(o.reference_dir, kTable3);
+  const auto r4 = ReadReference(o.reference_dir, kTable4);
+  const auto r5 = ReadReference(o.reference_dir, kTable5);
+  const auto r6 = ReadReference(o.reference_dir, kTable6);
+  const auto r7 = ReadReference(o.reference_dir, kTable7);
   auto paper = [](const std::map<std::string, std::vector<double>>& m, const std::string& key, size_t i) {
     auto it = m.find(key);
     return it == m.end() || it->second.size() <= i ? NAN : it->second[i];
@@ -290,7 +313,7 @@ void RunReproduction(const ReproductionOptions& o) {
   for (const auto& [h, v] : nine_mean)
     rows.push_back({"7 nine points", "2-4," + h, "mean_of_mean_mm", Mean(v), paper(r7, "2-4," + h, 0), true});
 
-  f = OpenOut(dir + "summary.md");
+  f = OpenOut(dir + "summary.md", inputs);
   f->Printf("# seed003 reproduction: weak calibration of a PSD VLP system (simulation)\n\n");
   f->Printf(
                "%d runs per case, seed %u. Simulated scenario (host/reproduce/weak_calibration/scenario.cpp): emitters 1..4 at "

@@ -3,13 +3,17 @@
 // (vlp/common/input_file.h): outputs that are inputs, directories, special
 // files and symlinks, failed writes (/dev/full, a full file-size limit), a bad
 // input leaving the old output, BOMs, directory and unreadable inputs.
+// The reproductions (`vlp reproduce ...`), which write folders: failed writes,
+// and an output folder that holds their inputs (the reference tables).
 // (`vlp live` has the same tests in tests/host/live/cli_output_test.cpp.)
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -136,6 +140,9 @@ const Chain& Files() {
   return c;
 }
 
+// Valid firmware config words for `vlp config --from-words`.
+const char* kConfigWords = "fs=250000 window=5000 taper=0.25 estimator=magnitude emitter=3:6000 emitter=4:8000";
+
 // Every writing command, its output given by "--out OUT" (or "> OUT" for the
 // stdout-only ones).
 struct Writer {
@@ -154,6 +161,8 @@ std::vector<Writer> FileWriters() {
       {"calibrate --write-obs", "calibrate --from-replay " + c.impacts + " --truth " + c.truth + " --site " + c.site +
                                     " --out " + TempPath("unused_calib.toml") + " --write-obs OUT"},
       {"locate", "locate " + c.impacts + " --calib " + c.calib + " --out OUT"},
+      {"config --from-words", "config --from-words " + std::string(kConfigWords) + " --out OUT"},
+      {"config --to-words", "config --to-words " + c.receiver + " --out OUT"},
   };
 }
 
@@ -170,7 +179,37 @@ std::vector<Writer> StdoutWriters() {
       {"accuracy", "accuracy " + c.fixes + " --truth " + c.truth},
       {"boundaries", "boundaries --half-angle-deg 38 --power-w 0.055 --area-m2 1e-4 --height-m 1 "
                      "--q-factor 4.575,0.28128,0.175,10.23e-6"},
+      {"config --from-words", "config --from-words " + std::string(kConfigWords)},
+      {"config --to-words", "config --to-words " + c.receiver},
   };
+}
+
+// The reproductions, small: each writes into "--out-dir DIR".
+struct Reproduction {
+  const char* name;
+  std::string args;        // with DIR for the output folder
+  std::string output;      // one of the files it writes there
+  bool reads_reference;    // compares with tables of --reference-dir
+};
+
+std::vector<Reproduction> Reproductions() {
+  return {
+      {"multiple-access-table2", "reproduce multiple-access-table2 --trials 1 --no-plots --out-dir DIR",
+       "seed000_table2_fdma_iq_10bit.csv", true},
+      {"multiple-access-table4", "reproduce multiple-access-table4 --trials 1 --out-dir DIR",
+       "seed000-table4_summary.md", true},
+      {"multiple-access-mai", "reproduce multiple-access-mai --trials 1 --no-plots --out-dir DIR", "seed000_mai_pic.csv",
+       false},
+      {"weak-calibration", "reproduce weak-calibration --runs 1 --starts 1 --ga-script '' --plot-script '' --out-dir DIR",
+       "seed003_table4_rotation.csv", true},
+      {"optical-boundaries", "reproduce optical-boundaries --points 2000 --radius-step-mm 50 --out-dir DIR",
+       "seed002_headline.csv", true},
+  };
+}
+
+std::string WithDir(std::string args, const std::string& dir) {
+  const size_t at = args.find("DIR");
+  return args.replace(at, 3, dir);
 }
 
 std::string With(std::string args, const std::string& out) {
@@ -209,6 +248,22 @@ TEST(CliOutput, OutOnDevFullIsAnErrorForEveryCommand) {
   EXPECT_EQ(RunVlp("simulate " + Files().scenario + " --out-dir " + dir, &err), 2);
   EXPECT_TRUE(OneErrorLine(err, dir + "capture.wav: write failed: No space left on device")) << err;
   EXPECT_FALSE(fs::exists(dir + "truth.csv")) << "nothing committed after a failed write";
+}
+
+TEST(CliOutput, ReproductionsFailOnAFullStdoutOrFile) {
+  for (const Reproduction& r : Reproductions()) {
+    std::string err;
+    EXPECT_EQ(VlpStdoutTo(WithDir(r.args, TempPath(std::string("full_stdout_") + r.name)), "/dev/full", &err), 2)
+        << r.name;
+    EXPECT_TRUE(OneErrorLine(err, "stdout: write failed: No space left on device")) << r.name << ": " << err;
+    // One of its files a symlink to /dev/full.
+    const std::string dir = TempPath(std::string("full_file_") + r.name);
+    fs::create_directories(dir);
+    fs::create_symlink("/dev/full", dir + "/" + r.output);
+    EXPECT_EQ(RunVlp(WithDir(r.args, dir), &err), 2) << r.name;
+    EXPECT_TRUE(OneErrorLine(err, dir + "/" + r.output + ": write failed: No space left on device"))
+        << r.name << ": " << err;
+  }
 }
 
 // A regular file that cannot grow (the file-size limit, EFBIG, the way a full
@@ -264,6 +319,60 @@ TEST(CliOutput, AnOutputThatIsAnInputIsRefusedBeforeAnyWork) {
   EXPECT_EQ(RunVlp("simulate " + scenario + " --out-dir " + scenario_dir, &err), 2);
   EXPECT_TRUE(OneErrorLine(err, scenario + ": is also an input of this run")) << err;
   EXPECT_EQ(ReadFile(scenario), kScenario);
+}
+
+// Every file under `dir` (relative path -> bytes).
+std::map<std::string, std::string> Snapshot(const std::string& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = ReadFile(e.path().string());
+  return files;
+}
+
+// `vlp reproduce multiple-access-table2 --out-dir <the reference folder>` used
+// to overwrite the paper's table and then compare it with itself. An output
+// folder that holds an input is refused before any work, however it is named.
+TEST(CliOutput, AReproductionIntoItsReferenceFolderIsRefusedBeforeAnyWork) {
+  // A copy of the data `vlp` finds beside itself (<build>/share/vlp).
+  const std::string data = TempPath("data");
+  fs::copy(fs::path(VLP_EXE).parent_path().parent_path() / "share/vlp", data, fs::copy_options::recursive);
+  const std::string reference = data + "/reference";
+  const std::map<std::string, std::string> before = Snapshot(data);
+  ASSERT_GT(before.size(), 10u);
+  const std::string link = TempPath("reference_link");
+  fs::create_symlink(reference, link);
+  for (const Reproduction& r : Reproductions()) {
+    if (!r.reads_reference) continue;
+    struct Case {
+      std::string out_dir, command;
+    };
+    const std::vector<Case> cases = {
+        {reference, std::string(VLP_EXE) + " " + WithDir(r.args, reference) + " --reference-dir " + reference},
+        // The default --reference-dir (the data beside vlp, here $VLP_DATA_DIR's).
+        {reference, "VLP_DATA_DIR=" + data + " " + VLP_EXE + " " + WithDir(r.args, reference)},
+        // The same folder by another name.
+        {link, std::string(VLP_EXE) + " " + WithDir(r.args, link) + " --reference-dir " + reference},
+        {reference + "/.", std::string(VLP_EXE) + " " + WithDir(r.args, reference + "/.") + " --reference-dir " + link},
+    };
+    for (const Case& c : cases) {
+      std::string out, err;
+      EXPECT_EQ(vlp::test_support::RunCommand(c.command, &out, &err), 2) << c.command;
+      EXPECT_TRUE(OneErrorLine(err, c.out_dir + ": holds an input of this run (" + c.out_dir + "/seed00")) << c.command << ": " << err;
+      EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+      EXPECT_EQ(out, "") << c.command;  // no work done
+      EXPECT_TRUE(Snapshot(data) == before) << c.command << ": the data changed";
+    }
+  }
+  // A hard link to a reference table, named like the output it would become.
+  const std::string dir = TempPath("hard_linked_reference/");
+  fs::create_directories(dir);
+  fs::create_hard_link(reference + "/seed000_table2_fdma_iq_10bit.csv", dir + "seed000_table2_fdma_iq_10bit.csv");
+  std::string err;
+  EXPECT_EQ(RunVlp(WithDir(Reproductions()[0].args, dir) + " --reference-dir " + reference, &err), 2);
+  EXPECT_TRUE(OneErrorLine(err, dir + ": holds an input of this run (" + dir + "seed000_table2_fdma_iq_10bit.csv, the same file as " +
+                                    reference + "/seed000_table2_fdma_iq_10bit.csv)"))
+      << err;
+  EXPECT_TRUE(Snapshot(data) == before) << "the data changed";
 }
 
 TEST(CliOutput, ASymlinkedOutputWritesItsTargetAndKeepsTheLink) {

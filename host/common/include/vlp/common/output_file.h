@@ -53,6 +53,13 @@ class OutputFile {
 void FlushStdout();
 
 // Writes `text` to `path` through an OutputFile (atomic replace).
-void WriteTextFile(const std::string& path, const std::string& text);
+void WriteTextFile(const std::string& path, const std::string& text, const std::vector<std::string>& inputs = {});
+
+// Creates the output folder `dir` of a run that writes several files (and its
+// parents), before any work. Refused, naming it: a path that is not a folder,
+// one that cannot be created, and a folder that holds one of `inputs` (the
+// same file by std::filesystem::equivalent: the reference folder itself, or a
+// symlink or hard link to an input), whose outputs could replace it.
+void CreateOutputDir(const std::string& dir, const std::vector<std::string>& inputs);
 
 }  // namespace vlp
