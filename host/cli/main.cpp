@@ -2,7 +2,7 @@
 // (see vlp/common/command_registry.h); errors are one line on stderr
 // ("vlp: error: ...") and exit status 2, a usage error (an unknown option or
 // subcommand, a missing or bad value) as well as a failed run; `--help` and
-// `--version` exit 0.
+// `--version` (alone) exit 0.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -49,13 +49,26 @@ const CLI::App* DeepestParsed(const CLI::App& app) {
   return &app;
 }
 
+// The names from `app` down to `sub`: {"reproduce", "weak-calibration"}.
+std::vector<std::string> CommandPath(const CLI::App& app, const CLI::App* sub) {
+  std::vector<std::string> path;
+  for (const CLI::App* a = sub; a != &app; a = a->get_parent()) path.insert(path.begin(), a->get_name());
+  return path;
+}
+
+// "vlp reproduce weak-calibration"
+std::string CommandName(const std::vector<std::string>& path) {
+  std::string name = "vlp";
+  for (const auto& p : path) name += " " + p;
+  return name;
+}
+
 // "unknown subcommand 'X' of vlp reproduce (one of: a, b)" when the command
 // needs a subcommand and the first word after it names none; else "".
 std::string UnknownSubcommand(const CLI::App& app, int argc, char** argv) {
   const CLI::App* deepest = DeepestParsed(app);
   if (deepest->get_require_subcommand_min() == 0 || !deepest->get_subcommands().empty()) return "";
-  std::vector<std::string> path;
-  for (const CLI::App* a = deepest; a != &app; a = a->get_parent()) path.insert(path.begin(), a->get_name());
+  const std::vector<std::string> path = CommandPath(app, deepest);
   size_t matched = 0;
   for (int i = 1; i < argc; ++i) {
     if (argv[i][0] == '-') continue;
@@ -67,10 +80,19 @@ std::string UnknownSubcommand(const CLI::App& app, int argc, char** argv) {
     std::string names;
     for (const CLI::App* sub : deepest->get_subcommands({}))  // not the old names (group "")
       if (!sub->get_name().empty() && !sub->get_group().empty()) names += (names.empty() ? "" : ", ") + sub->get_name();
-    std::string where = "vlp";
-    for (const auto& p : path) where += " " + p;
-    return std::string("unknown subcommand '") + argv[i] + "' of " + where + " (one of: " + names + ")";
+    return std::string("unknown subcommand '") + argv[i] + "' of " + CommandName(path) + " (one of: " + names + ")";
   }
+  return "";
+}
+
+// "unknown option '--x' of vlp reproduce" when the command that lacks a
+// required subcommand or option was also given an option it does not know:
+// that is the mistake to name, not what is missing (CLI11 checks the
+// requirements first); else "".
+std::string UnknownOption(const CLI::App& app) {
+  const CLI::App* deepest = DeepestParsed(app);
+  for (const std::string& arg : deepest->remaining())
+    if (arg.size() >= 2 && arg[0] == '-') return "unknown option '" + arg + "' of " + CommandName(CommandPath(app, deepest));
   return "";
 }
 
@@ -88,13 +110,24 @@ int main(int argc, char** argv) {
   HideDefaultsOfRequired(app);
   try {
     app.parse(argc, argv);
-  } catch (const CLI::Success& e) {  // --help, --help-all, --version
+  } catch (const CLI::CallForVersion& e) {
+    // `vlp --version` alone: a word beside it is a mistake, not to be ignored.
+    for (int i = 1; i < argc; ++i) {
+      if (std::strcmp(argv[i], "--version") == 0) continue;
+      std::fprintf(stderr, "vlp: error: --version takes no other arguments, got '%s'\n", argv[i]);
+      return kErrorStatus;
+    }
+    return app.exit(e);
+  } catch (const CLI::Success& e) {  // --help, --help-all
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     // CLI11's own exit codes (104-114) would tell a script nothing more than "usage error".
     std::string message = e.what();
-    if (dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr || dynamic_cast<const CLI::RequiredError*>(&e) != nullptr) {
-      const std::string unknown = UnknownSubcommand(app, argc, argv);
+    const bool required = dynamic_cast<const CLI::RequiredError*>(&e) != nullptr;
+    if (dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr || required) {
+      // An unknown subcommand first: the options after it are unknown for its sake.
+      std::string unknown = UnknownSubcommand(app, argc, argv);
+      if (unknown.empty() && required) unknown = UnknownOption(app);
       if (!unknown.empty()) message = unknown;
     }
     std::fprintf(stderr, "vlp: error: %s\n", message.c_str());

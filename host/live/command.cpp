@@ -218,9 +218,11 @@ const vlp::CommandRegistrar kRegistrar("live", [](CLI::App& app) {
                              vlp::cli::NonNegative());
   sub->add_option("--out", args->out, "write the fixes CSV here instead of stdout");
   sub->add_option("--sync-chip", args->sync_chip, "GPIO chip of the epoch line (default gpiochip0)");
+  // -1 (the default) is no line; below it, a typo, not "off".
   sub->add_option("--sync-line", args->sync_line,
                   "the firmware's epoch line: stamp each fix with its window's capture time from its edges\n"
-                  "(t_host_ns..; without it, from the frames' arrival minus the assumed link latency)");
+                  "(t_host_ns..; without it (-1), from the frames' arrival minus the assumed link latency)")
+      ->check(vlp::cli::Count(-1));
 #ifdef VLP_HAVE_MAVLINK
   vlp::mavlink::AddMavlinkOptions(sub, &args->mavlink);
 #endif

@@ -102,6 +102,13 @@ TEST(CliUsage, UnknownOptionIsExitTwoAndOneLine) {
   EXPECT_EQ(Vlp("simulate " + SmallScenario() + " --out-dir x --frobnicate", nullptr, &err), 2);
   ExpectOneErrorLine(err, "unknown option");
   EXPECT_NE(err.find("--frobnicate"), std::string::npos) << err;
+  // Where a subcommand is missing too: the unknown option is what is named.
+  EXPECT_EQ(Vlp("--frobnicate", nullptr, &err), 2);
+  EXPECT_EQ(err, "vlp: error: unknown option '--frobnicate' of vlp\n");
+  EXPECT_EQ(Vlp("reproduce --frobnicate", nullptr, &err), 2);
+  EXPECT_EQ(err, "vlp: error: unknown option '--frobnicate' of vlp reproduce\n");
+  EXPECT_EQ(Vlp("reproduce multiple-access-mai --frobnicate", nullptr, &err), 2);  // --out-dir missing as well
+  EXPECT_EQ(err, "vlp: error: unknown option '--frobnicate' of vlp reproduce multiple-access-mai\n");
 }
 
 TEST(CliUsage, MissingArgumentOrValueIsExitTwo) {
@@ -174,6 +181,27 @@ TEST(CliUsage, VersionPrintsTheVersionAndGitRevision) {
   EXPECT_TRUE(std::regex_search(out, std::regex(std::string("^vlp ") + VLP_PROJECT_VERSION +
                                                 R"( \(git ([0-9a-f]{7,}(-dirty)?|v?[0-9][^ )]*|unknown)\)\n$)")))
       << out;
+  // Anything beside it is a usage error, not ignored.
+  for (const char* args : {"--version extra", "extra --version"}) {
+    EXPECT_EQ(Vlp(args, &out, &err), 2) << args;
+    EXPECT_EQ(err, "vlp: error: --version takes no other arguments, got 'extra'\n") << args;
+    EXPECT_EQ(out, "") << args;
+  }
+}
+
+// A reproduction's --out-dir that is a file, or under one: one line naming it.
+TEST(CliUsage, AnOutputFolderThatIsAFileSaysSo) {
+  const std::string file = WriteTempFile("not_a_folder", "keep\n");
+  for (const char* run : {"multiple-access-mai --trials 1 --no-plots", "multiple-access-table2 --trials 1 --no-plots",
+                          "weak-calibration --runs 1 --starts 1 --ga-script '' --plot-script ''",
+                          "optical-boundaries --points 2000 --radius-step-mm 50"}) {
+    std::string err;
+    EXPECT_EQ(Vlp(std::string("reproduce ") + run + " --out-dir " + file, nullptr, &err), 2) << run;
+    EXPECT_EQ(err, "vlp: error: " + file + ": is not a directory\n") << run;
+    EXPECT_EQ(Vlp(std::string("reproduce ") + run + " --out-dir " + file + "/sub", nullptr, &err), 2) << run;
+    EXPECT_EQ(err, "vlp: error: " + file + "/sub: cannot create directory: Not a directory\n") << run;
+    EXPECT_EQ(Read(file), "keep\n") << run;
+  }
 }
 
 // ---- numeric flags
@@ -197,6 +225,8 @@ TEST(CliNumbers, NegativeCountsNanInfAndRangesAreRejectedReadably) {
       {"reproduce multiple-access-mai --out-dir d --threads -1", "--threads", "count >= 0"},
       {link + "--noise-variance 1e-12 --packet-bits 4,-12", "--packet-bits", "count >= 1, got -12"},
       {"live --uart-file u.bin --calib c.toml --max-windows 2.5", "--max-windows", "not a whole number"},
+      // -1 is no epoch line; below it is no line number either
+      {"live --uart-file u.bin --calib c.toml --sync-line -7", "--sync-line", "count >= -1, got -7"},
       // NaN and inf (CLI::Range lets NaN through)
       {"locate i.csv --calib c.toml --yaw-deg nan", "--yaw-deg", "finite number, got nan"},
       {"locate i.csv --calib c.toml --height-mm inf", "--height-mm", "finite number, got inf"},
