@@ -27,12 +27,14 @@ void ReplayReads(const std::string& path) {
 }
 
 TEST(SimulateReceiverToml, EveryScenarioAndAcceptedFuzzSeedGivesAFileReplayReads) {
-  size_t scenarios = 0, seeds = 0;
-  for (const auto& e : std::filesystem::directory_iterator(VLP_SCENARIOS_DIR)) {
+  size_t scenarios = 0, nested = 0, seeds = 0;
+  // Recursive: scenarios/faults/ and any other subfolder are scenarios too.
+  for (const auto& e : std::filesystem::recursive_directory_iterator(VLP_SCENARIOS_DIR)) {
     const std::string name = e.path().filename().string();
     if (e.path().extension() != ".toml" || name.find("-site") != std::string::npos) continue;  // site files
     ReplayReads(e.path().string());
     ++scenarios;
+    if (e.path().parent_path() != VLP_SCENARIOS_DIR) ++nested;
   }
   for (const auto& e : std::filesystem::directory_iterator(VLP_SCENARIO_SEEDS_DIR)) {
     try {
@@ -44,6 +46,7 @@ TEST(SimulateReceiverToml, EveryScenarioAndAcceptedFuzzSeedGivesAFileReplayReads
     ++seeds;
   }
   EXPECT_GE(scenarios, 1u);
+  EXPECT_GE(nested, 1u);  // scenarios/faults/ was walked
   EXPECT_GE(seeds, 1u);
 }
 

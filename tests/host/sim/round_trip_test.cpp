@@ -184,13 +184,14 @@ TEST(SimulateReplayTest, KasamiFuzzSeedReplaysToTheTruth) {
   ExpectReplayWithin(dir, 0.05, 4);
 }
 
-// Every scenario in scenarios/ and every scenario fuzz seed simulate accepts
-// replays with the receiver.toml simulate writes: one row per truth row.
+// Every scenario in scenarios/ (its subfolders too: scenarios/faults/) and
+// every scenario fuzz seed simulate accepts replays with the receiver.toml
+// simulate writes: one row per truth row.
 TEST(SimulateReplayTest, EveryScenarioAndAcceptedFuzzSeedReplays) {
   const std::string exe = VLP_EXE;
-  size_t runs = 0;
+  size_t runs = 0, nested = 0;
   for (const char* folder : {VLP_SCENARIOS_DIR, VLP_SCENARIO_SEEDS_DIR}) {
-    for (const auto& e : std::filesystem::directory_iterator(folder)) {
+    for (const auto& e : std::filesystem::recursive_directory_iterator(folder)) {
       const std::string name = e.path().filename().string();
       if (e.path().extension() != ".toml" || name.find("-site") != std::string::npos) continue;  // site files
       try {
@@ -198,7 +199,11 @@ TEST(SimulateReplayTest, EveryScenarioAndAcceptedFuzzSeedReplays) {
       } catch (const vlp::Error&) {
         continue;  // simulate refuses it: nothing to replay
       }
-      const std::string dir = vlp::test_support::TempPath("vlp_round_trip_" + e.path().stem().string());
+      // Named by the path under the folder: faults/clean.toml and a clean.toml beside it differ.
+      std::string stem = std::filesystem::relative(e.path(), folder).replace_extension().string();
+      for (char& c : stem)
+        if (c == '/') c = '_';
+      const std::string dir = vlp::test_support::TempPath("vlp_round_trip_" + stem);
       ASSERT_EQ(vlp::test_support::RunCommand(exe + " simulate " + e.path().string() + " --out-dir " + dir), 0) << name;
       std::string err;
       ASSERT_EQ(vlp::test_support::RunCommand(exe + " replay " + dir + "/capture.wav --config " + dir +
@@ -208,9 +213,11 @@ TEST(SimulateReplayTest, EveryScenarioAndAcceptedFuzzSeedReplays) {
           << name << ": " << err;
       EXPECT_EQ(ReadCsv(dir + "/replay.csv").size(), ReadCsv(dir + "/truth.csv").size()) << name;
       ++runs;
+      if (e.path().parent_path() != folder) ++nested;
     }
   }
-  EXPECT_GE(runs, 3u);  // scenarios/default and the two seeds
+  EXPECT_GE(runs, 3u);    // scenarios/default and the two seeds
+  EXPECT_GE(nested, 1u);  // scenarios/faults/ was walked
 }
 
 }  // namespace
