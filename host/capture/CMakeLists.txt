@@ -1,6 +1,7 @@
 # Capture files: WAV (PCM 16/24/32-bit, 32/64-bit float, EXTENSIBLE, RF64) and raw
 # interleaved int16 with a TOML sidecar, from files or pipes; streaming readers, a WAV writer.
-add_library(vlp_capture STATIC wav_writer.cpp wav_reader.cpp raw_reader.cpp open_capture.cpp fd_streambuf.cpp)
+add_library(vlp_capture STATIC wav_writer.cpp wav_reader.cpp raw_reader.cpp read_frames.cpp open_capture.cpp
+            fd_streambuf.cpp)
 target_include_directories(vlp_capture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vlp_capture PUBLIC vlp_core vlp_common)
 

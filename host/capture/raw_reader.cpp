@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "little_endian.h"
+#include "read_frames.h"
 #include "vlp/common/error.h"
 #include "vlp/common/input_file.h"
 #include "vlp/common/number_format.h"
@@ -95,24 +96,13 @@ std::unique_ptr<RawReader> RawReader::Open(const std::string& path,
 }
 
 size_t RawReader::Read(AdcFrame* out, size_t max) {
-  size_t n = max;
-  if (total_frames_) {
-    const uint64_t left = *total_frames_ - frames_read_;
-    n = static_cast<size_t>(max < left ? max : left);
-  }
-  if (n == 0 || at_end_) return 0;
-  buffer_.resize(n * kFrameBytes);
-  in_->read(reinterpret_cast<char*>(buffer_.data()), static_cast<std::streamsize>(buffer_.size()));
-  const size_t got = static_cast<size_t>(in_->gcount());
-  if (got < buffer_.size()) {
-    if (total_frames_)
-      throw Error(name_, "truncated raw capture: read failed at frame " + std::to_string(frames_read_ + got / kFrameBytes));
-    at_end_ = true;  // a pipe read to its end
-    if (got % kFrameBytes != 0)
-      throw Error(name_, "truncated raw capture: " + std::to_string(frames_read_ * kFrameBytes + got) +
-                             " bytes is not a whole number of 4-channel int16 frames");
-    n = got / kFrameBytes;
-  }
+  static constexpr detail::ShortReadErrors kErrors = {
+      [](uint64_t frame, uint64_t) { return "truncated raw capture: read failed at frame " + std::to_string(frame); },
+      [](uint64_t bytes) {
+        return "truncated raw capture: " + std::to_string(bytes) +
+               " bytes is not a whole number of 4-channel int16 frames";
+      }};
+  const size_t n = detail::ReadFrameBytes(*this, *in_, kFrameBytes, max, &at_end_, &buffer_, kErrors);
   const unsigned char* p = buffer_.data();
   for (size_t t = 0; t < n; ++t)
     for (size_t c = 0; c < kChannels; ++c, p += 2) out[t].ch[c] = detail::LeS16(p);

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "little_endian.h"
+#include "read_frames.h"
 #include "sample_conversion.h"
 #include "vlp/common/error.h"
 
@@ -193,23 +194,12 @@ void WavReader::SkipBytes(uint64_t n, uint64_t* pos, const std::optional<uint64_
 }
 
 size_t WavReader::Read(AdcFrame* out, size_t max) {
-  size_t n = max;
-  if (total_frames_) {
-    const uint64_t left = *total_frames_ - frames_read_;
-    n = static_cast<size_t>(max < left ? max : left);
-  }
-  if (n == 0 || at_end_) return 0;
-  buffer_.resize(n * block_align_);
-  in_->read(reinterpret_cast<char*>(buffer_.data()), static_cast<std::streamsize>(buffer_.size()));
-  const size_t got = static_cast<size_t>(in_->gcount());
-  if (got < buffer_.size()) {
-    if (total_frames_)
-      throw Error(name_, "truncated WAV: the data ends at frame " + std::to_string(frames_read_ + got / block_align_) +
-                             " of " + std::to_string(*total_frames_));
-    at_end_ = true;  // read to the end: this is it
-    if (got % block_align_ != 0) throw Error(name_, "truncated WAV: data ends inside a frame");
-    n = got / block_align_;
-  }
+  static constexpr detail::ShortReadErrors kErrors = {
+      [](uint64_t frame, uint64_t total) {
+        return "truncated WAV: the data ends at frame " + std::to_string(frame) + " of " + std::to_string(total);
+      },
+      [](uint64_t) { return std::string("truncated WAV: data ends inside a frame"); }};
+  const size_t n = detail::ReadFrameBytes(*this, *in_, block_align_, max, &at_end_, &buffer_, kErrors);
   const unsigned char* p = buffer_.data();
   const size_t bytes = static_cast<size_t>(bits_ / 8);
   for (size_t t = 0; t < n; ++t) {
