@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "vlp/geometry/angle_units.h"
 #include "vlp/optics/lambertian.h"
 
 namespace vlp::boundaries {
@@ -17,7 +18,7 @@ double ConcentratorGain(const LinkBudget& link) {
 
 LinkBudget PaperTableTwoLink(double noise_variance, double height_m) {
   LinkBudget l;
-  l.half_power_angle_rad = 38 * M_PI / 180;
+  l.half_power_angle_rad = 38 * geometry::kRadiansPerDegree;
   l.transmit_power_w = 0.055;
   l.detector_area_m2 = 1e-4;
   l.responsivity = 1;

@@ -5,6 +5,7 @@
 #include "vlp/common/cli_options.h"
 #include "vlp/common/error.h"
 #include "vlp/frames/output_frame.h"
+#include "vlp/geometry/angle_units.h"
 
 namespace vlp::locate {
 namespace {
@@ -50,11 +51,11 @@ LocateOptions ToLocateOptions(const LocateFlags& flags, const calib::Calibration
   o.height_mm = std::isnan(flags.height_mm) ? calibration.plane_z_mm : flags.height_mm;
   o.level = flags.level;
   o.yaw_known = !std::isnan(flags.yaw_deg);
-  o.yaw_rad = o.yaw_known ? flags.yaw_deg / 57.295779513082320876798 : 0.0;
+  o.yaw_rad = o.yaw_known ? flags.yaw_deg / geometry::kDegreesPerRadian : 0.0;
   if (!std::isnan(flags.max_incidence_deg)) {
     if (!(flags.max_incidence_deg > 0 && flags.max_incidence_deg < 90))
       throw Error("--max-incidence-deg", "must be between 0 and 90 deg");
-    o.max_incidence_rad = flags.max_incidence_deg / 57.295779513082320876798;
+    o.max_incidence_rad = flags.max_incidence_deg / geometry::kDegreesPerRadian;
   }
   if (!flags.psd_length_mm.empty()) {
     const double x = flags.psd_length_mm[0], y = flags.psd_length_mm[1];

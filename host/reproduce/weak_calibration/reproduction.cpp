@@ -19,6 +19,7 @@
 #include "vlp/common/error.h"
 #include "vlp/common/output_file.h"
 #include "vlp/common/progress.h"
+#include "vlp/geometry/angle_units.h"
 
 namespace vlp::reproduce::weak_calibration {
 namespace {
@@ -107,7 +108,7 @@ void WriteExample(const Scenario& scenario, const WeakInputs& in, const std::str
       impacts->Printf("%zu,%.1f,%s,%.0f,%.6f,%.6f,1.0,60.0,%d\n", w, 0.1 * w, EmitterId(j).c_str(), frequency[j],
                    m.x_mm[j], m.y_mm[j], m.on_psd[j] ? 0 : 1);
     truth->Printf("%zu,%.1f,%.3f,%.3f,%.3f,%.4f\n", w, 0.1 * w, m.truth.x_mm, m.truth.y_mm, m.truth.z_mm,
-                 m.truth.yaw_rad * 57.295779513082320876798);
+                 m.truth.yaw_rad * geometry::kDegreesPerRadian);
   }
   impacts->Commit();
   truth->Commit();
