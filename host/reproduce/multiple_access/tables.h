@@ -1,4 +1,4 @@
-// CSV tables in the layout of /work/shared/reference/seed000_*.csv and the
+// CSV tables in the layout of data/reference/seed000_*.csv (the paper's tables) and the
 // cell-by-cell comparison (ours / paper) written into the markdown summary.
 #pragma once
 
