@@ -16,14 +16,6 @@ namespace {
 
 using vlp::geometry::kDegreesPerRadian;
 
-std::string Num(double v) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.17g", NoNegativeZero(v));
-  std::string s(buffer);
-  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // keep TOML floats floats
-  return s;
-}
-
 // Emitter ids are integers in site.toml and in the firmware's frames: written
 // as TOML integers so the file reads back as it was given. An id that is not a
 // plain decimal integer (a name) stays a string; ReadCalibration reads both.
@@ -163,39 +155,39 @@ void WriteCalibration(std::ostream& out, const Calibration& c, const char* writt
   out << "# Written by `" << written_by << "`; read by `vlp locate`. Angles in degrees, lengths in mm.\n"
       << "# sigma_* are 1-sigma uncertainties from ceres::Covariance (0 = held fixed).\n"
       << "[receiver]\n"
-      << "f_mm = " << Num(c.intrinsics.f_mm) << "\n"
-      << "cx_mm = " << Num(c.intrinsics.cx_mm) << "\n"
-      << "cy_mm = " << Num(c.intrinsics.cy_mm) << "\n"
-      << "k1_per_mm2 = " << Num(c.intrinsics.k1) << "\n"
-      << "k2_per_mm4 = " << Num(c.intrinsics.k2) << "\n"
-      << "alpha_deg = " << Num(c.misalignment.alpha_rad * kDegreesPerRadian) << "\n"
-      << "beta_deg = " << Num(c.misalignment.beta_rad * kDegreesPerRadian) << "\n"
-      << "gamma_deg = " << Num(c.misalignment.gamma_rad * kDegreesPerRadian) << "\n"
-      << "plane_z_mm = " << Num(c.plane_z_mm) << "\n"
-      << "impact_sigma_mm = " << Num(c.impact_sigma_mm) << "\n";
+      << "f_mm = " << TomlFloat(c.intrinsics.f_mm) << "\n"
+      << "cx_mm = " << TomlFloat(c.intrinsics.cx_mm) << "\n"
+      << "cy_mm = " << TomlFloat(c.intrinsics.cy_mm) << "\n"
+      << "k1_per_mm2 = " << TomlFloat(c.intrinsics.k1) << "\n"
+      << "k2_per_mm4 = " << TomlFloat(c.intrinsics.k2) << "\n"
+      << "alpha_deg = " << TomlFloat(c.misalignment.alpha_rad * kDegreesPerRadian) << "\n"
+      << "beta_deg = " << TomlFloat(c.misalignment.beta_rad * kDegreesPerRadian) << "\n"
+      << "gamma_deg = " << TomlFloat(c.misalignment.gamma_rad * kDegreesPerRadian) << "\n"
+      << "plane_z_mm = " << TomlFloat(c.plane_z_mm) << "\n"
+      << "impact_sigma_mm = " << TomlFloat(c.impact_sigma_mm) << "\n";
   if (c.HasPsdLength()) {
-    out << "psd_length_x_mm = " << Num(c.psd_length_x_mm) << "\n"
-        << "psd_length_y_mm = " << Num(c.psd_length_y_mm) << "\n";
+    out << "psd_length_x_mm = " << TomlFloat(c.psd_length_x_mm) << "\n"
+        << "psd_length_y_mm = " << TomlFloat(c.psd_length_y_mm) << "\n";
   }
-  out << "sigma_f_mm = " << Num(c.sigma_f_mm) << "\n"
-      << "sigma_cx_mm = " << Num(c.sigma_cx_mm) << "\n"
-      << "sigma_cy_mm = " << Num(c.sigma_cy_mm) << "\n"
-      << "sigma_k1_per_mm2 = " << Num(c.sigma_k1) << "\n"
-      << "sigma_k2_per_mm4 = " << Num(c.sigma_k2) << "\n"
-      << "sigma_alpha_deg = " << Num(c.sigma_alpha_deg) << "\n"
-      << "sigma_beta_deg = " << Num(c.sigma_beta_deg) << "\n"
-      << "sigma_gamma_deg = " << Num(c.sigma_gamma_deg) << "\n";
+  out << "sigma_f_mm = " << TomlFloat(c.sigma_f_mm) << "\n"
+      << "sigma_cx_mm = " << TomlFloat(c.sigma_cx_mm) << "\n"
+      << "sigma_cy_mm = " << TomlFloat(c.sigma_cy_mm) << "\n"
+      << "sigma_k1_per_mm2 = " << TomlFloat(c.sigma_k1) << "\n"
+      << "sigma_k2_per_mm4 = " << TomlFloat(c.sigma_k2) << "\n"
+      << "sigma_alpha_deg = " << TomlFloat(c.sigma_alpha_deg) << "\n"
+      << "sigma_beta_deg = " << TomlFloat(c.sigma_beta_deg) << "\n"
+      << "sigma_gamma_deg = " << TomlFloat(c.sigma_gamma_deg) << "\n";
   for (const auto& e : c.emitters) {
     out << "\n[[emitter]]\nid = " << TomlId(e.id) << "\n"
-        << "x_mm = " << Num(e.xyz_mm[0]) << "\ny_mm = " << Num(e.xyz_mm[1]) << "\nz_mm = " << Num(e.xyz_mm[2])
-        << "\nsigma_x_mm = " << Num(e.sigma_mm[0]) << "\nsigma_y_mm = " << Num(e.sigma_mm[1])
-        << "\nsigma_z_mm = " << Num(e.sigma_mm[2]) << "\nhalf_power_angle_deg = " << Num(e.half_power_angle_deg) << "\n";
+        << "x_mm = " << TomlFloat(e.xyz_mm[0]) << "\ny_mm = " << TomlFloat(e.xyz_mm[1]) << "\nz_mm = " << TomlFloat(e.xyz_mm[2])
+        << "\nsigma_x_mm = " << TomlFloat(e.sigma_mm[0]) << "\nsigma_y_mm = " << TomlFloat(e.sigma_mm[1])
+        << "\nsigma_z_mm = " << TomlFloat(e.sigma_mm[2]) << "\nhalf_power_angle_deg = " << TomlFloat(e.half_power_angle_deg) << "\n";
   }
   for (const auto& w : c.walls) {
     out << "\n[[wall]]\n";
     optics::WriteWallPanel(out, w, optics::WallKeys::kAsKnown);
   }
-  out << "\n[fit]\nreprojection_rms_um = " << Num(c.reprojection_rms_um) << "\nwarnings = [";
+  out << "\n[fit]\nreprojection_rms_um = " << TomlFloat(c.reprojection_rms_um) << "\nwarnings = [";
   for (size_t i = 0; i < c.warnings.size(); ++i) {
     std::string w;
     for (char ch : c.warnings[i]) w += (ch == '"' || ch == '\\') ? ' ' : ch;
@@ -209,7 +201,7 @@ void WriteCalibration(std::ostream& out, const Calibration& c, const char* writt
     out << "]\nmatrix = [\n";
     for (size_t i = 0; i < m; ++i) {
       out << "  [";
-      for (size_t j = 0; j < m; ++j) out << (j ? ", " : "") << Num(c.covariance[i * m + j]);
+      for (size_t j = 0; j < m; ++j) out << (j ? ", " : "") << TomlFloat(c.covariance[i * m + j]);
       out << "],\n";
     }
     out << "]\n";

@@ -67,6 +67,14 @@ void PrintNumbers(const char* format, ...) {
   std::fputs(text.c_str(), stdout);
 }
 
+std::string TomlFloat(double v) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.17g", NoNegativeZero(v));
+  std::string s(buffer);
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // keep TOML floats floats
+  return s;
+}
+
 std::string NumberForMessage(double v) {
   std::ostringstream s;
   s.precision(12);

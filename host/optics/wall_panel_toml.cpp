@@ -13,16 +13,9 @@ Vec3 ReadVec3(const TomlTable& t, const char* key) {
   return {v[0], v[1], v[2]};
 }
 
-std::string Num(double v) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.17g", NoNegativeZero(v));
-  std::string s(buffer);
-  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // keep TOML floats floats
-  return s;
-}
 
 void WriteVec3(std::ostream& out, const char* key, const Vec3& v) {
-  out << key << " = [" << Num(v[0]) << ", " << Num(v[1]) << ", " << Num(v[2]) << "]\n";
+  out << key << " = [" << TomlFloat(v[0]) << ", " << TomlFloat(v[1]) << ", " << TomlFloat(v[2]) << "]\n";
 }
 
 }  // namespace
@@ -48,8 +41,8 @@ void WriteWallPanel(std::ostream& out, const WallPanel& w, WallKeys keys) {
   WriteVec3(out, "corner_mm", w.corner_mm);
   WriteVec3(out, "edge_u_mm", w.edge_u_mm);
   WriteVec3(out, "edge_v_mm", w.edge_v_mm);
-  out << "reflectance = " << Num(w.reflectance) << "\n";
-  if (keys == WallKeys::kAsKnown) out << "reflectance_sigma = " << Num(w.reflectance_sigma) << "\n";
+  out << "reflectance = " << TomlFloat(w.reflectance) << "\n";
+  if (keys == WallKeys::kAsKnown) out << "reflectance_sigma = " << TomlFloat(w.reflectance_sigma) << "\n";
   out << "patches_u = " << w.patches_u << "\npatches_v = " << w.patches_v << "\n";
 }
 

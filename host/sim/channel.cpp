@@ -13,10 +13,6 @@ using vlp::geometry::kRadiansPerDegree;
 
 optics::LambertianSource Source(const Emitter& e) { return {e.position_mm, e.normal, e.half_power_angle_deg}; }
 
-optics::Optics Optics(const Receiver& rx) {
-  return {rx.intrinsics, rx.misalignment, rx.psd_length_x_mm, rx.psd_length_y_mm, rx.aperture_area_mm2};
-}
-
 }  // namespace
 
 LosGeometry LineOfSight(const Emitter& e, const Receiver& rx, const geometry::Pose<double>& pose) {
@@ -25,7 +21,7 @@ LosGeometry LineOfSight(const Emitter& e, const Receiver& rx, const geometry::Po
                                     pose.z_mm - e.position_mm[2]};
   g.irradiance_deg = optics::AngleBetweenRad(e.normal, to_rx) / kRadiansPerDegree;
   double incidence = 0.0, d = 0.0;
-  g.visible = optics::ImageOnPsd(Optics(rx), pose, e.position_mm, &g.x_mm, &g.y_mm, &incidence, &d);
+  g.visible = optics::ImageOnPsd(rx, pose, e.position_mm, &g.x_mm, &g.y_mm, &incidence, &d);
   if (!g.visible) {
     // still report where it would image, if in front of the lens
     double p[3];
@@ -43,7 +39,7 @@ LosGeometry LineOfSight(const Emitter& e, const Receiver& rx, const geometry::Po
 
 std::optional<Spot> DirectSpot(const Emitter& e, const Receiver& rx, const geometry::Pose<double>& pose) {
   if (e.dark) return std::nullopt;
-  const auto s = optics::DirectSpot(Source(e), Optics(rx), pose);
+  const auto s = optics::DirectSpot(Source(e), rx, pose);
   if (!s) return std::nullopt;
   return Spot{s->x_mm, s->y_mm, s->gain * e.power_w};
 }
@@ -61,7 +57,7 @@ std::vector<Spot> WallSpots(const Emitter& e, const Receiver& rx, const geometry
                             const std::optional<Wall>& wall) {
   std::vector<Spot> spots;
   if (!wall || e.dark) return spots;
-  for (const optics::Spot& s : optics::WallSpots(Source(e), Optics(rx), pose, *wall))
+  for (const optics::Spot& s : optics::WallSpots(Source(e), rx, pose, *wall))
     spots.push_back({s.x_mm, s.y_mm, s.gain * e.power_w});
   return spots;
 }

@@ -20,6 +20,10 @@ std::string WithoutNegativeZeros(std::string text);
 // digits, the shortest form that shows.
 std::string NumberForMessage(double v);
 
+// A double as a TOML float that reads back to the same double: 17
+// significant digits, ".0" added to an integral value (so it stays a float).
+std::string TomlFloat(double v);
+
 // snprintf into a string, then StripNegativeZeros: printf for numeric output.
 std::string FormatNumbers(const char* format, ...) __attribute__((format(printf, 1, 2)));
 // The same, to stdout.

@@ -1,19 +1,16 @@
-// Receiver: lens + PSD (geometry from vlp_geometry), photodetection constants,
+// Receiver: lens + PSD (the optics of vlp_optics), photodetection constants,
 // front-end bandwidth, ambient light and the ADC.
 #pragma once
 
 #include <array>
 
-#include "vlp/geometry/receiver_parameters.h"
+#include "vlp/optics/wall_reflection.h"
 
 namespace vlp::sim {
 
-struct Receiver {
-  geometry::ReceiverIntrinsics<double> intrinsics{8.0, 0.0, 0.0, 0.0, 0.0};
-  geometry::Misalignment<double> misalignment{0.0, 0.0, 0.0};
-  double psd_length_x_mm = 9.0;
-  double psd_length_y_mm = 9.0;
-  double aperture_area_mm2 = 28.0;  // collecting area A of eq. 1 (lens aperture)
+// The optics (lens, misalignment, PSD area, aperture: vlp_optics's, the
+// model locate shares), then what the simulator adds.
+struct Receiver : optics::Optics {
   double responsivity_a_per_w = 0.5;
   double bandwidth_hz = 200e3;      // first-order PSD response; <= 0: none
   double ambient_dc_ua = 0.0;       // total over the four anodes (uniform illumination)
