@@ -60,16 +60,15 @@ void CalibratedCoordinates(const calib::Calibration& c, const std::string& id, i
   }
 }
 // The walls' shift of each impact point (calib.toml [[wall]]), predicted at
-// the fix's pose and removed, then the fix solved again: the shift changes
-// slowly with the pose (microns of shift per centimetre), so three passes
-// settle it. Each impact's covariance gains the shift's own uncertainty
-// (the walls' reflectance_sigma). Without a pose (no fix) nothing is removed.
+// the fix's pose and removed, then the fix solved again: the shift varies
+// slowly with the pose, so three passes settle it (tests/host/locate/
+// walls_test.cpp: within 10 um). Each impact's covariance gains the shift's
+// own uncertainty (the walls' reflectance_sigma). Without a pose (no fix)
+// nothing is removed. `optics`: the model's lens and the PSD's size.
 void RemoveWallShifts(const calib::Calibration& calibration, const ReceiverModel& model,
-                      const LocateOptions& options, const std::vector<const calib::EmitterPosition*>& emitters,
+                      const optics::Optics& optics, const LocateOptions& options,
+                      const std::vector<const calib::EmitterPosition*>& emitters,
                       std::vector<EmitterObservation>* obs) {
-  optics::Optics optics{model.intrinsics, model.misalignment, calibration.psd_length_x_mm,
-                        calibration.psd_length_y_mm};
-  if (!calibration.HasPsdLength()) optics.psd_length_x_mm = options.psd_length_x_mm, optics.psd_length_y_mm = options.psd_length_y_mm;
   const std::vector<EmitterObservation> measured = *obs;
   for (int pass = 0; pass < 3; ++pass) {
     const Fix fix = Locate(model, *obs, options);
@@ -99,9 +98,15 @@ std::vector<WindowFix> LocateWindows(const calib::Calibration& calibration,
                                      std::vector<std::string>* notes) {
   const ReceiverModel model = ModelFromCalibration(calibration);
   std::set<std::string> unknown, beyond;
-  // The wall model needs the PSD's size (where the spots land, eqs. 1-2).
-  const bool can_model_walls = calibration.HasPsdLength() ||
-                               (std::isfinite(options.psd_length_x_mm) && std::isfinite(options.psd_length_y_mm));
+  // The wall model needs the PSD's size (where the spots land, eqs. 1-2):
+  // the calibration's, else --psd-length-mm.
+  optics::Optics wall_optics{model.intrinsics, model.misalignment, calibration.psd_length_x_mm,
+                             calibration.psd_length_y_mm};
+  if (!calibration.HasPsdLength()) {
+    wall_optics.psd_length_x_mm = options.psd_length_x_mm;
+    wall_optics.psd_length_y_mm = options.psd_length_y_mm;
+  }
+  const bool can_model_walls = std::isfinite(wall_optics.psd_length_x_mm) && std::isfinite(wall_optics.psd_length_y_mm);
   if (!calibration.walls.empty() && !can_model_walls)
     notes->push_back("the calibration's walls are not modelled: neither it nor --psd-length-mm gives the PSD's size");
   std::vector<WindowFix> fixes;
@@ -156,7 +161,7 @@ std::vector<WindowFix> LocateWindows(const calib::Calibration& calibration,
       ids.push_back(id);
       used.push_back(row.emitter);
     }
-    if (!calibration.walls.empty() && can_model_walls) RemoveWallShifts(calibration, model, options, emitters, &obs);
+    if (!calibration.walls.empty() && can_model_walls) RemoveWallShifts(calibration, model, wall_optics, options, emitters, &obs);
     CheckedFix checked = LocateChecked(model, obs, ids, options);
     fix.fix = std::move(checked.fix);
     fix.verdict = checked.verdict;
