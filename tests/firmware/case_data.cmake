@@ -14,7 +14,7 @@ set(vlp_fw_odd_cfg "fs=1000000 window=999 emitter=1:50000 emitter=2:70000 emitte
 set(vlp_fw_clip_cfg "fs=1000000 window=1000 emitter=1:50000 emitter=2:70000 emitter=3:90000 psd_mm=9.0 adc_bits=9")
 # The estimator and both thresholds set from the words: about half the rows
 # fall below them (fw_case checks both kinds are there).
-set(vlp_fw_threshold_cfg "${vlp_fw_three_cfg} estimator=magnitude min_snr_db=30.5 min_amplitude_lsb=500.1")
+set(vlp_fw_threshold_cfg "${vlp_fw_three_cfg} estimator=magnitude min_snr_db=29.7 min_amplitude_lsb=500.1")
 # Faults the receiver must flag: emitter 2's spot off the PSD at y = 1.2 L_y/2,
 # x = 0 (flag 16 off_psd; make_capture's X:Y split each anode pair, and
 # eqs. (1)-(2) give x = (X - Y)/2, y = (X + Y)/2 of them: 1.2:1.2), emitter 4 at 130 kHz configured but dark (flag 32

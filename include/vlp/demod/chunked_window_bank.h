@@ -24,6 +24,7 @@
 #include "vlp/demod/bank_config.h"
 #include "vlp/demod/front_end.h"
 #include "vlp/demod/kernel_policies.h"
+#include "vlp/demod/tone_sums.h"
 #include "vlp/demod/window_clock.h"
 #include "vlp/demod/window_result.h"
 #include "vlp/demod/window_taper.h"
@@ -51,6 +52,7 @@ class ChunkedWindowBank {
       if (n < len) len = static_cast<uint32_t>(n);
       if (clock_.remaining() < len) len = clock_.remaining();
       if (taper_.next_boundary(position) - position < len) len = taper_.next_boundary(position) - position;
+      if (position < half_ && half_ - position < len) len = half_ - position;
       if (chunk_position_ == 0) chunk_start_ = static_cast<uint32_t>(clock_.now());
       const int32_t* weights = nullptr;
       if (taper_.tapered(position)) {
@@ -61,8 +63,10 @@ class ChunkedWindowBank {
         weight_sq_sum_q30_ += uint64_t{len} << 30;
       }
       clipped_ += bank().MixSegment(frames, len, weights, chunk_position_);
+      if (weights != nullptr) AccumulateTaperedMoments(frames, len);
       chunk_position_ += len;
       clock_.Advance(len, true);
+      SnapshotAtHalf();
       frames += len;
       n -= len;
       if (chunk_position_ == kChunk || clock_.window_complete()) CloseOpenChunk();
@@ -75,8 +79,11 @@ class ChunkedWindowBank {
   void Skip(uint64_t n, Sink&& sink) {
     CloseOpenChunk();
     while (n > 0) {
-      const uint32_t len = static_cast<uint32_t>(n < clock_.remaining() ? n : clock_.remaining());
+      uint32_t len = static_cast<uint32_t>(n < clock_.remaining() ? n : clock_.remaining());
+      const uint32_t position = clock_.position();
+      if (position < half_ && half_ - position < len) len = half_ - position;
       clock_.Advance(len, false);
+      SnapshotAtHalf();
       n -= len;
       if (clock_.window_complete()) EmitWindow(sink);
     }
@@ -87,6 +94,9 @@ class ChunkedWindowBank {
     config_ = config;
     clock_ = WindowClock(config.window_samples);
     taper_ = WindowTaper(config.window_samples, config.taper_permille);
+    half_ = config.window_samples / 2;
+    for (size_t k = 0; k < config.num_emitters && k < kMaxEmitters; ++k)
+      tone_sums_[k] = ComputeTaperedToneSums(taper_, config.emitter[k].frequency_word, config.window_samples);
     const uint32_t t = taper_.taper_samples();
     taper_table_length_ = t <= kTaperTableMax ? t : 0;
     for (uint32_t p = 0; p < taper_table_length_; ++p)
@@ -136,7 +146,43 @@ class ChunkedWindowBank {
     weight_sq_sum_q30_ += sum_sq;
   }
 
+  // The taper's share of the weighted moments: samples in the open segment's
+  // zone (weights_) add (w - 1) x (Q15, exact: |.| <= 2^30 per sample) and
+  // (w - 1) x^2, the latter summed in Q15 per chunk (<= 1024 * 2^45) and
+  // rounded to LSB^2 when the chunk closes (chunks are aligned to the window:
+  // the same bits for any split of the stream). 32 x 32 -> 64-bit products
+  // only (one SMLAL / UMLAL each on the M4).
+  void AccumulateTaperedMoments(const AdcFrame* frames, uint32_t len) {
+    // A channel at a time: its two 64-bit sums stay in registers (all
+    // eight would not fit the M4's).
+    for (size_t c = 0; c < kChannels; ++c) {
+      int64_t sum = 0;
+      uint64_t sq = 0;
+      for (uint32_t u = 0; u < len; ++u) {
+        const int32_t dw = weights_[u] - WindowTaper::kUnitWeightQ15;  // [-2^15, 0]
+        const int32_t x = frames[u].ch[c];
+        sum += int64_t{dw} * x;
+        sq += uint64_t{static_cast<uint32_t>(-dw)} * static_cast<uint32_t>(x * x);
+      }
+      taper_sum_q15_[c] += sum;
+      chunk_taper_sq_q15_[c] += sq;
+    }
+  }
+
+  // The first half's weighted sums (the noise estimate's detrend): segments
+  // end at N/2, so the statistics then hold exactly the first half.
+  void SnapshotAtHalf() {
+    if (clock_.position() != half_) return;
+    for (size_t c = 0; c < kChannels; ++c)
+      first_half_sum_q15_[c] = stats_[c].sum * WindowTaper::kUnitWeightQ15 + taper_sum_q15_[c];
+    first_half_weight_q15_ = weight_sum_q15_;
+  }
+
   void CloseOpenChunk() {
+    for (size_t c = 0; c < kChannels; ++c) {
+      taper_sum_sq_[c] -= static_cast<int64_t>((chunk_taper_sq_q15_[c] + (uint64_t{1} << 14)) >> 15);
+      chunk_taper_sq_q15_[c] = 0;
+    }
     if (chunk_position_ == 0) return;
     bank().CloseChunk(chunk_start_, chunk_position_);
     chunk_position_ = 0;
@@ -154,9 +200,17 @@ class ChunkedWindowBank {
     r.weight_sum_q15 = weight_sum_q15_;
     r.weight_sq_sum_q30 = weight_sq_sum_q30_;
     r.num_emitters = config_.num_emitters;
+    for (size_t c = 0; c < kChannels; ++c) {
+      r.weighted[c].sum_q15 = stats_[c].sum * WindowTaper::kUnitWeightQ15 + taper_sum_q15_[c];
+      r.weighted[c].sum_sq = static_cast<int64_t>(stats_[c].sum_sq) + taper_sum_sq_[c];
+      r.first_half_sum_q15[c] = first_half_sum_q15_[c];
+    }
+    r.first_half_weight_q15 = first_half_weight_q15_;
     const double amplitude_factor = AmplitudeQ8Factor(r.weight_sum_q15, r.reference_scale);
     for (size_t k = 0; k < config_.num_emitters; ++k) {
       r.emitter[k].id = config_.emitter[k].id;
+      r.emitter[k].frequency_word = config_.emitter[k].frequency_word;
+      r.emitter[k].tone_sums = tone_sums_[k];
       for (size_t c = 0; c < kChannels; ++c) {
         r.emitter[k].channel[c] = sums_[k][c];
         r.emitter[k].amplitude_q8[c] = AmplitudeQ8(sums_[k][c], amplitude_factor);
@@ -172,6 +226,13 @@ class ChunkedWindowBank {
     for (auto& e : sums_)
       for (auto& z : e) z = ChannelIq{};
     for (auto& s : stats_) s = ChannelStats{};
+    for (size_t c = 0; c < kChannels; ++c) {
+      taper_sum_q15_[c] = 0;
+      taper_sum_sq_[c] = 0;
+      chunk_taper_sq_q15_[c] = 0;
+      first_half_sum_q15_[c] = 0;
+    }
+    first_half_weight_q15_ = 0;
     clipped_ = 0;
     weight_sum_q15_ = 0;
     weight_sq_sum_q30_ = 0;
@@ -183,6 +244,13 @@ class ChunkedWindowBank {
   WindowTaper taper_{};
   ChannelIq sums_[kMaxEmitters][kChannels] = {};
   ChannelStats stats_[kChannels] = {};
+  int64_t taper_sum_q15_[kChannels] = {};       // sum (w - 1) x over the tapers, Q15
+  int64_t taper_sum_sq_[kChannels] = {};        // sum over chunks of round(sum (w - 1) x^2), LSB^2
+  uint64_t chunk_taper_sq_q15_[kChannels] = {}; // sum (1 - w) x^2 in the open chunk, Q15
+  int64_t first_half_sum_q15_[kChannels] = {};  // sum w x over the first half, Q15
+  uint64_t first_half_weight_q15_ = 0;
+  uint32_t half_ = 0;                           // N / 2
+  TaperedToneSums tone_sums_[kMaxEmitters] = {};
   // The rising taper's weights, for tapers up to kTaperTableMax samples (10 %
   // of windows up to 40 960 samples); longer ones are computed per sample.
   static constexpr uint32_t kTaperTableMax = 2048;

@@ -4,8 +4,10 @@
 // A = 2 |sum_c Z_c| / (W scale) is Rayleigh with
 //   sigma_A^2 = 2 sigma^2 G,   G = sum w_t^2 / (sum w_t)^2   (w: the taper),
 // so P(A >= T) = exp(-T^2 / (2 sigma_A^2)) and T = sigma_A sqrt(-2 ln P_fa).
-// sigma^2 is the window's residual (its AC power minus the K tone estimates'
-// power), divided by what that removes on average (1 - 1/n - 2 K G), and
+// sigma^2 is the window's residual (its taper-weighted AC power minus the K
+// tone estimates' power and the step between its halves: snr_estimate.h),
+// divided by what that removes on average (1 - 2 G - 2 K G; 1 - G - 2 K G
+// without the halves), and
 // floored at 1e-3 of the tones' power and at the ADC's quantisation noise.
 //
 // Integers where they matter: P_fa in whole 1e-15 units; -2 ln P_fa once at
@@ -77,17 +79,20 @@ constexpr uint32_t NoiseMultipleQ16(uint64_t pfa_units) {
 }
 
 // The noise power (LSB^2, summed over the channels) detection believes for a
-// window: the residual over what the mean and the K tones remove of white
-// noise on average, floored (see above). Single precision.
-//   n  = present samples;  G = sum w^2 / (sum w)^2 (Q30 / Q15^2, exact scales)
-//   E[population variance] = sigma^2 (1 - 1/n);  E[tone k] = 2 sigma^2 G
+// window: the residual over what the weighted mean, the halves' step and the
+// K tones remove of white noise on average, floored (see above). Single
+// precision.
+//   G = sum w^2 / (sum w)^2 (Q30 / Q15^2, exact scales)
+//   E[weighted variance] = sigma^2 (1 - G);  E[halves' step] = sigma^2 G;
+//   E[tone k] = 2 sigma^2 G
 // The divisor is kept >= 1/8 (windows the bank's spacing rule already keeps
 // far from it: 2 K G <= ~0.5).
 inline float DetectionNoise(const demod::WindowResult& r, const WindowNoise& w, float* gain) {
   const float sum_w = static_cast<float>(r.weight_sum_q15);
   const float g = static_cast<float>(r.weight_sq_sum_q30) / (sum_w * sum_w);
   *gain = g;
-  float dof = 1.0f - 1.0f / static_cast<float>(r.effective_samples()) - 2.0f * static_cast<float>(r.num_emitters) * g;
+  const float means = HasHalves(r) ? 2.0f : 1.0f;
+  float dof = 1.0f - (means + 2.0f * static_cast<float>(r.num_emitters)) * g;
   if (dof < 0.125f) dof = 0.125f;
   float noise = static_cast<float>(w.residual) / dof;
   const float tones_floor = kNoiseFloorOfTones * static_cast<float>(w.tones);

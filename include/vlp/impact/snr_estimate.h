@@ -1,8 +1,14 @@
 // Broadband SNR of each emitter in a window, in centi-dB, with the paper's
 // convention "SNR in dB over BW = fs/2" (Appendix A): the emitter's signal
-// power summed over the four channels over the residual noise power (window
-// variance of each channel minus every emitter's tone power, summed over the
-// channels). Unmodelled interferers (ambient flicker) count as noise.
+// power summed over the four channels over the residual noise power, summed
+// over the channels. The residual is each channel's variance weighted by the
+// window's taper (as the tone sums are: the noise that one tone estimate
+// picks up then cancels in the difference instead of adding a term that
+// grows with the tone) minus every emitter's tone power, minus the step
+// between the weighted means of the window's halves once the tones are out
+// of them (SlowDriftPower: ambient flicker, ~fs/N and below, which never
+// reaches a tone's bin but would overstate its noise). Other unmodelled
+// interferers count as noise.
 // Window-rate IEEE arithmetic with + - * / only (double for the powers,
 // single for the log): bit-exact on MCU and host; the divisions are once
 // per window (double is soft-float on the MCU).
@@ -42,10 +48,79 @@ inline double TonePower(const demod::EmitterIq& e, double inv_norm) {
   return 2 * p * inv_norm * inv_norm;
 }
 
+// The halves' step exists when no sample is missing (the tone sums assume
+// every weight present) and both halves have samples. White noise loses
+// sigma^2 G per channel to it on average (G = sum w^2 / (sum w)^2), as it
+// does to the weighted mean.
+inline bool HasHalves(const demod::WindowResult& r) {
+  return r.missing_samples == 0 && r.first_half_weight_q15 > 0 && r.first_half_weight_q15 < r.weight_sum_q15;
+}
+
+// Power (LSB^2, summed over the channels) of the step between the weighted
+// means m1, m2 of the window's halves, each first rid of every emitter's tone
+// x_t = Re(a e^{j w t}), a = 2 Z inv_norm:  W1 W2 / W^2 (m1 - m2)^2, the
+// part of the weighted variance a two-level step explains.
+// Single precision (the M4F's FPU; soft double here cost ~30 cycles per
+// sample at N = 1000): each half's sum rounds to ~6e-8 of itself, ~1e-3 LSB
+// in a mean of a DC near full scale, far below any step that matters next
+// to the noise (its own scatter is sigma / sqrt(N / 4)).
+// int64 -> float from three 22-bit pieces, each converted exactly, then two
+// float additions: within 2^-23 of v, the same bits on every target. No
+// conversion rounds: an inexact VCVT under the virtual STM32 board (unicorn)
+// gave other bits than the host's and QEMU's, and the library's correctly
+// rounded conversion costs ~60 instructions on the M4.
+inline float FastFloat(int64_t v) {
+  const int32_t high = static_cast<int32_t>(v >> 44);                    // |.| < 2^20
+  const int32_t mid = static_cast<int32_t>((v >> 22) & 0x3fffff);        // [0, 2^22)
+  const int32_t low = static_cast<int32_t>(v & 0x3fffff);
+  return (static_cast<float>(high) * 17592186044416.0f + static_cast<float>(mid) * 4194304.0f) +
+         static_cast<float>(low);
+}
+
+inline double SlowDriftPower(const demod::WindowResult& r, double inv_norm) {
+  if (!HasHalves(r)) return 0;
+  constexpr float kQ15 = 1.0f / 32768.0f;
+  const float w1 = FastFloat(static_cast<int64_t>(r.first_half_weight_q15)) * kQ15;
+  const float w = FastFloat(static_cast<int64_t>(r.weight_sum_q15)) * kQ15;
+  const float w2 = w - w1;
+  float first[kChannels], whole[kChannels];
+  for (size_t c = 0; c < kChannels; ++c) {
+    first[c] = FastFloat(r.first_half_sum_q15[c]) * kQ15;
+    whole[c] = FastFloat(r.weighted[c].sum_q15) * kQ15;
+  }
+  // 2 inv_norm and the NCO's Q30: one scale for the phasor below.
+  const float phasor_scale = static_cast<float>(2.0 * inv_norm) * (1.0f / 1073741824.0f);
+  for (size_t k = 0; k < r.num_emitters; ++k) {
+    const demod::EmitterIq& e = r.emitter[k];
+    // The tone sums are from the window's start: rotated to absolute time
+    // and scaled, Re(a h) = Z.i H.re - Z.q H.im with H = 2 inv_norm e^{j w n0} h.
+    const nco::CosSin start = nco::CosSinQ30(e.frequency_word * static_cast<uint32_t>(r.first_sample));
+    const float sr = static_cast<float>(start.cos) * phasor_scale, si = static_cast<float>(start.sin) * phasor_scale;
+    const float hr = static_cast<float>(e.tone_sums.first_half.re), hi = static_cast<float>(e.tone_sums.first_half.im);
+    const float ar = static_cast<float>(e.tone_sums.whole.re), ai = static_cast<float>(e.tone_sums.whole.im);
+    const float h_re = sr * hr - si * hi, h_im = sr * hi + si * hr;
+    const float a_re = sr * ar - si * ai, a_im = sr * ai + si * ar;
+    for (size_t c = 0; c < kChannels; ++c) {
+      const float zi = FastFloat(e.channel[c].i), zq = FastFloat(e.channel[c].q);
+      first[c] -= zi * h_re - zq * h_im;
+      whole[c] -= zi * a_re - zq * a_im;
+    }
+  }
+  const float scale = w1 * w2 / (w * w);
+  const float inv_w1 = 1.0f / w1, inv_w2 = 1.0f / w2;
+  float power = 0;
+  for (size_t c = 0; c < kChannels; ++c) {
+    const float step = first[c] * inv_w1 - (whole[c] - first[c]) * inv_w2;
+    power += scale * step * step;
+  }
+  return power;
+}
+
 struct WindowNoise {
   double noise = 0;                          // LSB^2, summed over channels
-  double residual = 0;                       // the variance minus the tones, before any floor
+  double residual = 0;                       // the variance minus the tones and the drift, before any floor
   double tones = 0;                          // the tones' power, summed over the emitters
+  double drift = 0;                          // SlowDriftPower
   double inv_noise = 0;                      // 1 / noise
   double tone[demod::kMaxEmitters] = {};     // each emitter's tone power
   bool valid = false;                        // fewer than 2 samples: no estimate
@@ -55,11 +130,13 @@ inline WindowNoise EstimateWindowNoise(const demod::WindowResult& r) {
   WindowNoise w;
   const uint32_t n = r.effective_samples();
   if (n < 2 || r.weight_sum_q15 == 0) return w;
-  const double inv_n = 1.0 / n;
+  // Weighted: sum w x^2 / W - (sum w x / W)^2, W = sum w (present samples).
+  const double weight = r.weight_sum();
+  const double inv_w = 1.0 / weight;
   double variance = 0;
   for (size_t c = 0; c < kChannels; ++c) {
-    const double mean = static_cast<double>(r.stats[c].sum) * inv_n;
-    variance += static_cast<double>(r.stats[c].sum_sq) * inv_n - mean * mean;
+    const double mean = static_cast<double>(r.weighted[c].sum_q15) * (1.0 / 32768.0) * inv_w;
+    variance += static_cast<double>(r.weighted[c].sum_sq) * inv_w - mean * mean;
   }
   const double inv_norm = 1.0 / (r.weight_sum() * r.reference_scale);
   double tones = 0;
@@ -67,10 +144,11 @@ inline WindowNoise EstimateWindowNoise(const demod::WindowResult& r) {
     w.tone[k] = TonePower(r.emitter[k], inv_norm);
     tones += w.tone[k];
   }
-  // The noise left after the tones are removed; floor at the ADC's own
-  // quantisation noise (1/12 LSB^2 per channel) so that a clean simulated
-  // tone gives a finite number.
-  w.residual = variance - tones;
+  // The noise left after the tones and the drift are removed; floor at the
+  // ADC's own quantisation noise (1/12 LSB^2 per channel) so that a clean
+  // simulated tone gives a finite number.
+  w.drift = SlowDriftPower(r, inv_norm);
+  w.residual = variance - tones - w.drift;
   w.tones = tones;
   w.noise = w.residual;
   const double quantisation = kChannels / 12.0;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <cstring>
 
 #include "support/test_signal.h"
 #include "support/demod_test_util.h"
@@ -189,6 +190,52 @@ TYPED_TEST(BankTest, FullScaleSquareWaveLongestWindowNoWrap) {
     EXPECT_EQ(w.stats[c].sum, sum);
   }
   EXPECT_EQ(w.clipped_samples, n * kChannels);  // every sample is at a rail
+}
+
+// The taper-weighted moments and the first half's weighted sum (the noise
+// estimate's inputs) against their definitions, the same for any split of
+// the stream into blocks; full-scale samples over the longest taper a
+// 2^20-sample window has exercise the accumulators' headroom.
+TYPED_TEST(BankTest, WeightedMomentsMatchTheirDefinition) {
+  for (uint32_t n : {999u, 2000u, 1u << 20}) {
+    test_support::SignalSpec s;
+    s.tones.assign(1, test_support::UniformTone(50000, n > 100000 ? 32000 : 3000));
+    s.noise_rms = 40;
+    for (double& d : s.dc) d = n > 100000 ? 0 : 700;
+    const auto frames = test_support::MakeSignal(s, n);
+    demod::BankConfig config = MakeBankConfig({50000, 90000}, 1e6, n);
+    config.taper_permille = n > 100000 ? 1000 : 100;
+    const WindowTaper taper(n, config.taper_permille);
+    __int128 sum[kChannels] = {}, sum_sq_q15[kChannels] = {}, half[kChannels] = {}, half_weight = 0;
+    for (uint32_t u = 0; u < n; ++u) {
+      const int32_t w = taper.WeightQ15(u);
+      if (u < n / 2) half_weight += w;
+      for (size_t c = 0; c < kChannels; ++c) {
+        const int64_t x = frames[u].ch[c];
+        sum[c] += w * x;
+        sum_sq_q15[c] += __int128{w} * (x * x);
+        if (u < n / 2) half[c] += w * x;
+      }
+    }
+    // sum w x^2 is rounded to LSB^2 once per bank chunk that holds tapered samples.
+    const double chunks = std::ceil(double(n) / TypeParam::kChunkFrames);
+    WindowResult first;
+    for (size_t block : {size_t{1000}, size_t{4093}}) {
+      auto bank = std::make_unique<TypeParam>(config);
+      const auto windows = RunBank(*bank, frames, block);
+      ASSERT_EQ(windows.size(), 1u);
+      const WindowResult& r = windows[0];
+      EXPECT_TRUE(__int128{r.first_half_weight_q15} == half_weight) << n;
+      for (size_t c = 0; c < kChannels; ++c) {
+        EXPECT_TRUE(__int128{r.weighted[c].sum_q15} == sum[c]) << n << " " << c;
+        EXPECT_TRUE(__int128{r.first_half_sum_q15[c]} == half[c]) << n << " " << c;
+        EXPECT_LE(std::abs(double(__int128{r.weighted[c].sum_sq} * 32768 - sum_sq_q15[c]) / 32768.0), 0.5 * chunks)
+            << n << " " << c;
+      }
+      if (block == 1000) first = r;
+      else EXPECT_EQ(std::memcmp(&first, &r, sizeof r), 0) << n << ": another split, other bits";
+    }
+  }
 }
 
 TEST(BankConfig, ValidateRejectsWhatCannotWork) {

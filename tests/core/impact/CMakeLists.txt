@@ -1,1 +1,1 @@
-vlp_add_gtest(core_impact_tests SOURCES impact_point_test.cpp LIBS vlp_core vlp_reference)
+vlp_add_gtest(core_impact_tests SOURCES impact_point_test.cpp snr_estimate_test.cpp LIBS vlp_core vlp_reference)

@@ -9,7 +9,6 @@
 #include "support/test_signal.h"
 #include "vlp/demod/goertzel_bank.h"
 #include "vlp/demod/iq_demodulator_bank.h"
-#include "vlp/impact/snr_estimate.h"
 #include "vlp/reference/dft_reference.h"
 #include "vlp/reference/impact_reference.h"
 
@@ -202,26 +201,6 @@ TEST(ImpactChain, IqCoherentMatchesDouble) { CompareChainWithDouble<demod::IqDem
 TEST(ImpactChain, IqMagnitudeMatchesDouble) { CompareChainWithDouble<demod::IqDemodulatorBank>(Estimator::kMagnitude); }
 TEST(ImpactChain, GoertzelCoherentMatchesDouble) { CompareChainWithDouble<demod::GoertzelBank>(Estimator::kCoherent); }
 TEST(ImpactChain, GoertzelMagnitudeMatchesDouble) { CompareChainWithDouble<demod::GoertzelBank>(Estimator::kMagnitude); }
-
-TEST(SnrEstimate, FollowsTheRequestedNoise) {
-  // One tone of amplitude A per channel and white noise sigma per channel:
-  // SNR = (4 A^2 / 2) / (4 sigma^2).
-  const double fs = 1e6, f = 50000, a = 1000;
-  // The residual estimate rests on the tone power being exact to ~1e-6; it
-  // reads about 52 dB for a true 56 dB (docs/fixed-point.md), so the test
-  // stays at or below 40 dB.
-  for (double sigma : {10.0, 30.0, 100.0}) {
-    test_support::SignalSpec s;
-    s.tones.assign(1, test_support::UniformTone(f, a));
-    s.noise_rms = sigma;
-    for (double& d : s.dc) d = 500;
-    demod::IqDemodulatorBank bank(test_support::MakeBankConfig({f}, fs, 100000));
-    const auto windows = test_support::RunBank(bank, test_support::MakeSignal(s, 100000));
-    ASSERT_EQ(windows.size(), 1u);
-    const double expected_db = 10 * std::log10((a * a / 2) / (sigma * sigma + 1.0 / 12));
-    EXPECT_NEAR(SnrCentiDb(windows[0], 0) / 100.0, expected_db, 0.3) << sigma;
-  }
-}
 
 }  // namespace
 }  // namespace vlp::impact
