@@ -21,6 +21,7 @@
 #include "vlp/demod/amplitude.h"
 #include "vlp/demod/window_result.h"
 #include "vlp/fixed/deterministic_log.h"
+#include "vlp/nco/nco.h"
 #include "vlp/ring/adc_frame.h"
 
 namespace vlp::impact {
@@ -56,20 +57,12 @@ inline bool HasHalves(const demod::WindowResult& r) {
   return r.missing_samples == 0 && r.first_half_weight_q15 > 0 && r.first_half_weight_q15 < r.weight_sum_q15;
 }
 
-// Power (LSB^2, summed over the channels) of the step between the weighted
-// means m1, m2 of the window's halves, each first rid of every emitter's tone
-// x_t = Re(a e^{j w t}), a = 2 Z inv_norm:  W1 W2 / W^2 (m1 - m2)^2, the
-// part of the weighted variance a two-level step explains.
-// Single precision (the M4F's FPU; soft double here cost ~30 cycles per
-// sample at N = 1000): each half's sum rounds to ~6e-8 of itself, ~1e-3 LSB
-// in a mean of a DC near full scale, far below any step that matters next
-// to the noise (its own scatter is sigma / sqrt(N / 4)).
 // int64 -> float from three 22-bit pieces, each converted exactly, then two
 // float additions: within 2^-23 of v, the same bits on every target. No
 // conversion rounds: an inexact VCVT under the virtual STM32 board (unicorn)
 // gave other bits than the host's and QEMU's, and the library's correctly
 // rounded conversion costs ~60 instructions on the M4.
-inline float FastFloat(int64_t v) {
+inline float Int64ToFloat(int64_t v) {
   const int32_t high = static_cast<int32_t>(v >> 44);                    // |.| < 2^20
   const int32_t mid = static_cast<int32_t>((v >> 22) & 0x3fffff);        // [0, 2^22)
   const int32_t low = static_cast<int32_t>(v & 0x3fffff);
@@ -77,16 +70,24 @@ inline float FastFloat(int64_t v) {
          static_cast<float>(low);
 }
 
+// Power (LSB^2, summed over the channels) of the step between the weighted
+// means m1, m2 of the window's halves, each first rid of every emitter's tone
+// x_t = Re(a e^{j w t}), a = 2 Z inv_norm:  W1 W2 / W^2 (m1 - m2)^2, the
+// part of the weighted variance a two-level step explains.
+// Single precision (the M4F's FPU, not soft double: this runs K x 4 times
+// per window): each half's sum rounds to ~6e-8 of itself, ~1e-3 LSB
+// in a mean of a DC near full scale, far below any step that matters next
+// to the noise (its own scatter is sigma / sqrt(N / 4)).
 inline double SlowDriftPower(const demod::WindowResult& r, double inv_norm) {
   if (!HasHalves(r)) return 0;
   constexpr float kQ15 = 1.0f / 32768.0f;
-  const float w1 = FastFloat(static_cast<int64_t>(r.first_half_weight_q15)) * kQ15;
-  const float w = FastFloat(static_cast<int64_t>(r.weight_sum_q15)) * kQ15;
+  const float w1 = Int64ToFloat(static_cast<int64_t>(r.first_half_weight_q15)) * kQ15;
+  const float w = Int64ToFloat(static_cast<int64_t>(r.weight_sum_q15)) * kQ15;
   const float w2 = w - w1;
   float first[kChannels], whole[kChannels];
   for (size_t c = 0; c < kChannels; ++c) {
-    first[c] = FastFloat(r.first_half_sum_q15[c]) * kQ15;
-    whole[c] = FastFloat(r.weighted[c].sum_q15) * kQ15;
+    first[c] = Int64ToFloat(r.first_half_sum_q15[c]) * kQ15;
+    whole[c] = Int64ToFloat(r.weighted[c].sum_q15) * kQ15;
   }
   // 2 inv_norm and the NCO's Q30: one scale for the phasor below.
   const float phasor_scale = static_cast<float>(2.0 * inv_norm) * (1.0f / 1073741824.0f);
@@ -101,7 +102,7 @@ inline double SlowDriftPower(const demod::WindowResult& r, double inv_norm) {
     const float h_re = sr * hr - si * hi, h_im = sr * hi + si * hr;
     const float a_re = sr * ar - si * ai, a_im = sr * ai + si * ar;
     for (size_t c = 0; c < kChannels; ++c) {
-      const float zi = FastFloat(e.channel[c].i), zq = FastFloat(e.channel[c].q);
+      const float zi = Int64ToFloat(e.channel[c].i), zq = Int64ToFloat(e.channel[c].q);
       first[c] -= zi * h_re - zq * h_im;
       whole[c] -= zi * a_re - zq * a_im;
     }

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <vector>
 
 #include "support/demod_test_util.h"
@@ -146,6 +147,17 @@ TEST(SnrEstimate, SlowDriftIsNotCountedAsNoise) {
   EXPECT_GT(without, 1.2 * truth);
   EXPECT_GT(with_step, 0.98 * truth);
   EXPECT_LT(with_step - truth, 0.35 * (without - truth));
+}
+
+TEST(SnrEstimate, Int64ToFloatIsWithinItsBound) {
+  std::mt19937_64 rng(6);
+  std::vector<int64_t> values = {0, 1, -1, (int64_t{1} << 22) - 1, int64_t{1} << 44, -(int64_t{1} << 62),
+                                 INT64_MAX, INT64_MIN + 1};
+  for (int i = 0; i < 10000; ++i) values.push_back(static_cast<int64_t>(rng()) >> (rng() % 63));
+  for (int64_t v : values) {
+    const double exact = static_cast<double>(v);
+    EXPECT_LE(std::abs(Int64ToFloat(v) - exact), std::abs(exact) * 0x1p-23) << v;
+  }
 }
 
 TEST(SnrEstimate, NoHalvesWhenSamplesAreMissing) {
