@@ -51,6 +51,7 @@ ReceiverToml ReadReceiverToml(const TomlDocument& doc) {
     p.min_amplitude_q8 = static_cast<uint32_t>(Nearest(*amp, 256));
   if (const auto pfa = top.OptionalNumber("detection_pfa", 1e-15, 1))
     p.detection_pfa_fe15 = static_cast<uint64_t>(Nearest(*pfa, static_cast<double>(impact::kPfaUnitsPerOne)));
+  if (const auto test = top.OptionalBool("interference_test")) p.interference_test = *test;
   if (const auto adc = top.OptionalTable("adc")) {
     p.adc_bits = static_cast<uint8_t>(adc->Integer("bits", 2, 16));
     adc->Finish();
@@ -147,6 +148,7 @@ std::string ReceiverTomlText(const ReceiverParams& p) {
     s << "min_amplitude_lsb = " << Decimal(static_cast<int64_t>(p.min_amplitude_q8 * kQ8InUnitsOf1e8), 8) << '\n';
   if (p.detection_pfa_fe15 != impact::kDefaultPfaUnits)
     s << "detection_pfa = " << Decimal(static_cast<int64_t>(p.detection_pfa_fe15), 15) << '\n';
+  if (!p.interference_test) s << "interference_test = false\n";
   if (p.adc_bits != 16) s << "[adc]\nbits = " << static_cast<int>(p.adc_bits) << '\n';
   s << "[psd]\n";
   s << "length_x_mm = " << Decimal(p.psd_x_nm, 6) << '\n';

@@ -101,7 +101,9 @@ const std::vector<Writer<calib::Calibration>>& SiteWriters() {
                                                           {"low_signal", kFlagLowSignal},
                                                           {"overrun", kFlagOverrun},
                                                           {"invalid", kFlagInvalid},
-                                                          {"off_psd", kFlagOffPsd}};
+                                                          {"off_psd", kFlagOffPsd},
+                                                          {"not_detected", kFlagNotDetected},
+                                                          {"interference", kFlagInterference}};
          std::string out = "{";
          for (const auto& [name, bit] : bits) out += (out.size() > 1 ? "," : "") + JsonString(name) + ":" + Integer(bit);
          return out + "}";

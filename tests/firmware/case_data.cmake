@@ -5,7 +5,9 @@
 set(vlp_fw_three "1000000 65536 11 50000:0.30:-0.20 70000:-0.50:0.10 90000:0.05:0.60")
 set(vlp_fw_three_cfg "fs=1000000 window=1000 emitter=1:50000 emitter=2:70000 emitter=3:90000 psd_mm=9.0")
 set(vlp_fw_eight "1000000 65536 12 50000:0.1:0.1 60000:-0.2:0.3 70000:0.3:-0.4 80000:-0.4:-0.1 90000:0.5:0.2 100000:-0.6:0.0 110000:0.7:-0.7 120000:0.0:0.8")
-set(vlp_fw_eight_cfg "taper=0.25 fs=1000000 window=2048 emitter=1:50000 emitter=2:60000 emitter=3:70000 emitter=4:80000 emitter=5:90000 emitter=6:100000 emitter=7:110000 emitter=8:120000 psd_mm=9.0")
+# Eight emitters at 1 MS/s: the interference test (K^2 complex products per
+# window) does not fit the STM32G474's block deadline there; it is off.
+set(vlp_fw_eight_cfg "interference=off taper=0.25 fs=1000000 window=2048 emitter=1:50000 emitter=2:60000 emitter=3:70000 emitter=4:80000 emitter=5:90000 emitter=6:100000 emitter=7:110000 emitter=8:120000 psd_mm=9.0")
 set(vlp_fw_lab "100000 40960 13 6000:0.2:0.2 8000:-0.3:0.1 10000:0.1:-0.5")
 set(vlp_fw_lab_cfg "taper=0 fs=100000 window=4096 emitter=11:6000 emitter=12:8000 emitter=13:10000 psd_x_mm=9.0 psd_y_mm=9.0 adc_bits=12")
 # An odd window: chunk positions go odd, the MCU kernel's unaligned path.

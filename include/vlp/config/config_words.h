@@ -4,7 +4,7 @@
 //
 //   method=iq|goertzel|fft|bpf|cdma   fs=HZ   window=N   taper=FRACTION
 //   estimator=coherent|magnitude   min_snr_db=DB   min_amplitude_lsb=LSB
-//   detection_pfa=P
+//   detection_pfa=P   interference=on|off
 //   adc_bits=B   psd_mm=MM | psd_x_mm=MM psd_y_mm=MM   kasami_bits=B
 //   emitter=ID:FREQ_HZ[:KASAMI_INDEX]   (repeatable, 1..8)
 //
@@ -220,6 +220,10 @@ constexpr WordResult ApplyReceiverWord(const Word& w, ReceiverParams& p, const c
     if (!ParseDecimal(v, vn, 15, false, d) || d == 0 || d > static_cast<int64_t>(impact::kPfaUnitsPerOne))
       return bad("config: detection_pfa must be a probability in 1e-15..1 (a decimal, 15 places)");
     p.detection_pfa_fe15 = static_cast<uint64_t>(d);
+  } else if (WordIs(w, "interference")) {
+    if (Equal(v, vn, "on")) p.interference_test = true;
+    else if (Equal(v, vn, "off")) p.interference_test = false;
+    else return bad("config: interference must be on or off");
   } else if (WordIs(w, "adc_bits")) {
     if (!ParseUnsigned(v, vn, u) || u < 2 || u > 16) return bad("config: adc_bits must be in 2..16");
     p.adc_bits = static_cast<uint8_t>(u);
@@ -283,6 +287,7 @@ constexpr size_t WriteReceiverWords(const ReceiverParams& p, char* out, size_t c
     w.Put(" min_amplitude_lsb=").PutDecimal(static_cast<int64_t>(p.min_amplitude_q8 * kQ8InUnitsOf1e8), 8);
   if (p.detection_pfa_fe15 != impact::kDefaultPfaUnits)
     w.Put(" detection_pfa=").PutDecimal(static_cast<int64_t>(p.detection_pfa_fe15), 15);
+  if (!p.interference_test) w.Put(" interference=off");
   if (p.adc_bits != 16) w.Put(" adc_bits=").PutUnsigned(p.adc_bits);
   w.Put(" psd_x_mm=").PutDecimal(p.psd_x_nm, 6);
   w.Put(" psd_y_mm=").PutDecimal(p.psd_y_nm, 6);

@@ -67,6 +67,7 @@ struct ReceiverParams {
   int16_t min_snr_cb = kSnrThresholdOffCb;  // below: kFlagLowSignal
   uint32_t min_amplitude_q8 = 0;            // below: kFlagLowSignal
   uint64_t detection_pfa_fe15 = impact::kDefaultPfaUnits;  // P_fa in 1e-15; 1e15 = 1: off
+  bool interference_test = true;            // iq and goertzel: kFlagInterference (impact/interference.h)
   uint8_t adc_bits = 16;                    // rails -2^(bits-1) .. 2^(bits-1)-1
   uint32_t psd_x_nm = 9000000;
   uint32_t psd_y_nm = 9000000;
@@ -103,6 +104,7 @@ constexpr ReceiverConfig ToReceiverConfig(const ReceiverParams& p) {
   r.min_amplitude_q8 = p.min_amplitude_q8;
   r.min_snr_cb = p.min_snr_cb;
   r.detection_multiple_q16 = impact::NoiseMultipleQ16(p.detection_pfa_fe15);
+  r.interference_test = p.interference_test;
   return r;
 }
 

@@ -169,10 +169,14 @@ class ChunkedWindowBank {
     }
   }
 
-  // The first half's weighted sums (the noise estimate's detrend): segments
-  // end at N/2, so the statistics then hold exactly the first half.
+  // The first half's weighted sums and complex sums (the noise estimate's
+  // detrend, the interference test): segments end at N/2, and the chunk
+  // closes there, so the sums then hold exactly the first half.
   void SnapshotAtHalf() {
     if (clock_.position() != half_) return;
+    CloseOpenChunk();
+    for (size_t k = 0; k < config_.num_emitters; ++k)
+      for (size_t c = 0; c < kChannels; ++c) first_half_iq_[k][c] = sums_[k][c];
     for (size_t c = 0; c < kChannels; ++c)
       first_half_sum_q15_[c] = stats_[c].sum * WindowTaper::kUnitWeightQ15 + taper_sum_q15_[c];
     first_half_weight_q15_ = weight_sum_q15_;
@@ -213,6 +217,7 @@ class ChunkedWindowBank {
       r.emitter[k].tone_sums = tone_sums_[k];
       for (size_t c = 0; c < kChannels; ++c) {
         r.emitter[k].channel[c] = sums_[k][c];
+        r.emitter[k].first_half[c] = first_half_iq_[k][c];
         r.emitter[k].amplitude_q8[c] = AmplitudeQ8(sums_[k][c], amplitude_factor);
       }
     }
@@ -224,6 +229,8 @@ class ChunkedWindowBank {
 
   void ClearWindow() {
     for (auto& e : sums_)
+      for (auto& z : e) z = ChannelIq{};
+    for (auto& e : first_half_iq_)
       for (auto& z : e) z = ChannelIq{};
     for (auto& s : stats_) s = ChannelStats{};
     for (size_t c = 0; c < kChannels; ++c) {
@@ -243,6 +250,7 @@ class ChunkedWindowBank {
   WindowClock clock_{};
   WindowTaper taper_{};
   ChannelIq sums_[kMaxEmitters][kChannels] = {};
+  ChannelIq first_half_iq_[kMaxEmitters][kChannels] = {};
   ChannelStats stats_[kChannels] = {};
   int64_t taper_sum_q15_[kChannels] = {};       // sum (w - 1) x over the tapers, Q15
   int64_t taper_sum_sq_[kChannels] = {};        // sum over chunks of round(sum (w - 1) x^2), LSB^2

@@ -25,6 +25,7 @@ struct EmitterIq {
   // Per-channel amplitude (peak, LSB) in Q8: round(2 |Z| 256 / (W scale)).
   uint32_t amplitude_q8[kChannels] = {};
   uint32_t frequency_word = 0;  // the bank's nco::FrequencyWord
+  ChannelIq first_half[kChannels];  // Z over the window's first N / 2 positions only
   TaperedToneSums tone_sums;    // of a unit tone at that frequency, from the window's start
 };
 

@@ -70,20 +70,22 @@ inline float Int64ToFloat(int64_t v) {
          static_cast<float>(low);
 }
 
-// Power (LSB^2, summed over the channels) of the step between the weighted
-// means m1, m2 of the window's halves, each first rid of every emitter's tone
-// x_t = Re(a e^{j w t}), a = 2 Z inv_norm:  W1 W2 / W^2 (m1 - m2)^2, the
-// part of the weighted variance a two-level step explains.
-// Single precision (the M4F's FPU, not soft double: this runs K x 4 times
-// per window): each half's sum rounds to ~6e-8 of itself, ~1e-3 LSB
-// in a mean of a DC near full scale, far below any step that matters next
-// to the noise (its own scatter is sigma / sqrt(N / 4)).
-inline double SlowDriftPower(const demod::WindowResult& r, double inv_norm) {
-  if (!HasHalves(r)) return 0;
+// The weighted means of each channel over the window's halves, each first
+// rid of every emitter's tone x_t = Re(a e^{j w t}), a = 2 Z inv_norm, with
+// their weights W1, W2. Single precision (the M4F's FPU, not soft double:
+// K x 4 tones per window): each half's sum rounds to ~6e-8 of itself, ~1e-3
+// LSB in a mean of a DC near full scale, far below any step that matters
+// next to the noise (its own scatter is sigma / sqrt(N / 4)).
+struct HalfMeans {
+  float first[kChannels] = {};
+  float second[kChannels] = {};
+  float w1 = 0, w2 = 0;
+};
+inline HalfMeans ToneFreeHalfMeans(const demod::WindowResult& r, double inv_norm) {
+  HalfMeans h;
   constexpr float kQ15 = 1.0f / 32768.0f;
-  const float w1 = Int64ToFloat(static_cast<int64_t>(r.first_half_weight_q15)) * kQ15;
-  const float w = Int64ToFloat(static_cast<int64_t>(r.weight_sum_q15)) * kQ15;
-  const float w2 = w - w1;
+  h.w1 = Int64ToFloat(static_cast<int64_t>(r.first_half_weight_q15)) * kQ15;
+  h.w2 = Int64ToFloat(static_cast<int64_t>(r.weight_sum_q15)) * kQ15 - h.w1;
   float first[kChannels], whole[kChannels];
   for (size_t c = 0; c < kChannels; ++c) {
     first[c] = Int64ToFloat(r.first_half_sum_q15[c]) * kQ15;
@@ -107,11 +109,23 @@ inline double SlowDriftPower(const demod::WindowResult& r, double inv_norm) {
       whole[c] -= zi * a_re - zq * a_im;
     }
   }
-  const float scale = w1 * w2 / (w * w);
-  const float inv_w1 = 1.0f / w1, inv_w2 = 1.0f / w2;
+  const float inv_w1 = 1.0f / h.w1, inv_w2 = 1.0f / h.w2;
+  for (size_t c = 0; c < kChannels; ++c) {
+    h.first[c] = first[c] * inv_w1;
+    h.second[c] = (whole[c] - first[c]) * inv_w2;
+  }
+  return h;
+}
+
+// Power (LSB^2, summed over the channels) of the step between the halves'
+// tone-free means: W1 W2 / W^2 (m1 - m2)^2, the part of the weighted
+// variance a two-level step explains.
+inline double SlowDriftPower(const HalfMeans& h) {
+  const float w = h.w1 + h.w2;
+  const float scale = h.w1 * h.w2 / (w * w);
   float power = 0;
   for (size_t c = 0; c < kChannels; ++c) {
-    const float step = first[c] * inv_w1 - (whole[c] - first[c]) * inv_w2;
+    const float step = h.first[c] - h.second[c];
     power += scale * step * step;
   }
   return power;
@@ -122,6 +136,7 @@ struct WindowNoise {
   double residual = 0;                       // the variance minus the tones and the drift, before any floor
   double tones = 0;                          // the tones' power, summed over the emitters
   double drift = 0;                          // SlowDriftPower
+  HalfMeans means{};                         // ToneFreeHalfMeans; all 0 without HasHalves
   double inv_noise = 0;                      // 1 / noise
   double tone[demod::kMaxEmitters] = {};     // each emitter's tone power
   bool valid = false;                        // fewer than 2 samples: no estimate
@@ -148,7 +163,10 @@ inline WindowNoise EstimateWindowNoise(const demod::WindowResult& r) {
   // The noise left after the tones and the drift are removed; floor at the
   // ADC's own quantisation noise (1/12 LSB^2 per channel) so that a clean
   // simulated tone gives a finite number.
-  w.drift = SlowDriftPower(r, inv_norm);
+  if (HasHalves(r)) {
+    w.means = ToneFreeHalfMeans(r, inv_norm);
+    w.drift = SlowDriftPower(w.means);
+  }
   w.residual = variance - tones - w.drift;
   w.tones = tones;
   w.noise = w.residual;

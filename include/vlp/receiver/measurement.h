@@ -17,6 +17,7 @@ enum MeasurementFlag : uint16_t {
   kFlagInvalid = 1u << 3,    // no impact point (currents sum to <= 0)
   kFlagOffPsd = 1u << 4,     // impact point outside the active area: |x| > Lx/2 or |y| > Ly/2
   kFlagNotDetected = 1u << 5,  // amplitude below the window's detection threshold (P_fa, impact/detection.h)
+  kFlagInterference = 1u << 6,  // another tone in the emitter's band: the window's halves disagree (impact/interference.h)
 };
 
 struct EmitterMeasurement {

@@ -12,6 +12,7 @@
 #include "vlp/fixed/fixed_math.h"
 #include "vlp/impact/detection.h"
 #include "vlp/impact/impact_point.h"
+#include "vlp/impact/interference.h"
 #include "vlp/impact/snr_estimate.h"
 #include "vlp/receiver/measurement.h"
 #include "vlp/ring/sample_ring.h"
@@ -27,11 +28,13 @@ struct ReceiverConfig {
   int16_t min_snr_cb = -9999;          // below: kFlagLowSignal
   // -2 ln P_fa, Q16 (impact/detection.h); below the threshold: kFlagNotDetected; 0: off.
   uint32_t detection_multiple_q16 = impact::NoiseMultipleQ16(impact::kDefaultPfaUnits);
+  bool interference_test = true;  // kFlagInterference (impact/interference.h), at the detection P_fa
 };
 
-// Turns one bank window into a measurement.
+// Turns one bank window into a measurement; `interference` from
+// ComputeInterferenceTables (disabled tables: no test).
 inline Measurement MakeMeasurement(const demod::WindowResult& r, const ReceiverConfig& cfg,
-                                   uint32_t overruns_total) {
+                                   const impact::InterferenceTables& interference, uint32_t overruns_total) {
   Measurement m;
   m.window_index = r.window_index;
   m.first_sample = r.first_sample;
@@ -70,6 +73,13 @@ inline Measurement MakeMeasurement(const demod::WindowResult& r, const ReceiverC
     if (out.amplitude_q8 < detection_q8) flags |= kFlagNotDetected;
     out.flags = flags;
   }
+  if (interference.enabled && noise.valid && impact::HasHalves(r)) {
+    bool detected[demod::kMaxEmitters] = {};
+    for (size_t k = 0; k < r.num_emitters; ++k) detected[k] = !(m.emitter[k].flags & kFlagNotDetected);
+    const impact::HalvesDisagreement d = impact::MeasureHalvesDisagreement(r, interference, noise.means, detected);
+    for (size_t k = 0; k < r.num_emitters; ++k)
+      if (impact::Interfered(d, interference, detected, r.num_emitters, k)) m.emitter[k].flags |= kFlagInterference;
+  }
   return m;
 }
 
@@ -77,7 +87,11 @@ inline Measurement MakeMeasurement(const demod::WindowResult& r, const ReceiverC
 template <class Bank>
 class Receiver {
  public:
-  explicit Receiver(const ReceiverConfig& config) : config_(config), bank_(config.bank) {}
+  explicit Receiver(const ReceiverConfig& config)
+      : config_(config),
+        bank_(config.bank),
+        interference_(impact::ComputeInterferenceTables(config.bank,
+                                                        config.interference_test ? config.detection_multiple_q16 : 0)) {}
 
   const ReceiverConfig& config() const { return config_; }
   const Bank& bank() const { return bank_; }
@@ -123,7 +137,7 @@ class Receiver {
  private:
   template <class Sink>
   void Emit(const demod::WindowResult& r, Sink& sink) {
-    Measurement m = MakeMeasurement(r, config_, overruns_total_);
+    Measurement m = MakeMeasurement(r, config_, interference_, overruns_total_);
     if (corrupted_pending_) {
       for (size_t k = 0; k < m.num_emitters; ++k) m.emitter[k].flags |= kFlagOverrun;
       corrupted_pending_ = false;
@@ -133,6 +147,7 @@ class Receiver {
 
   ReceiverConfig config_;
   Bank bank_;
+  impact::InterferenceTables interference_;
   uint32_t overruns_total_ = 0;
   bool corrupted_pending_ = false;
 };

@@ -118,7 +118,7 @@ void CompareStepWithDouble() {
     const double step = s1 / w1 - s2 / w2;
     expected += w1 * w2 / ((w1 + w2) * (w1 + w2)) * step * step;
   }
-  const double got = SlowDriftPower(r, inv_norm);
+  const double got = SlowDriftPower(ToneFreeHalfMeans(r, inv_norm));
   EXPECT_GT(expected, 100.0);  // the flicker's step is there to be found
   EXPECT_NEAR(got, expected, 1e-4 * expected);  // single precision
 }

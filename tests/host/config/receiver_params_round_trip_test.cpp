@@ -16,7 +16,8 @@ bool SameParams(const ReceiverParams& a, const ReceiverParams& b) {
   bool same = a.sample_rate_hz == b.sample_rate_hz && a.window_samples == b.window_samples && a.method == b.method &&
               a.taper_permille == b.taper_permille && a.estimator == b.estimator && a.min_snr_cb == b.min_snr_cb &&
               a.min_amplitude_q8 == b.min_amplitude_q8 &&
-              a.detection_pfa_fe15 == b.detection_pfa_fe15 && a.adc_bits == b.adc_bits && a.psd_x_nm == b.psd_x_nm &&
+              a.detection_pfa_fe15 == b.detection_pfa_fe15 && a.interference_test == b.interference_test &&
+              a.adc_bits == b.adc_bits && a.psd_x_nm == b.psd_x_nm &&
               a.psd_y_nm == b.psd_y_nm && a.kasami_bits == b.kasami_bits && a.num_emitters == b.num_emitters;
   for (size_t k = 0; same && k < a.num_emitters; ++k)
     same = a.emitter[k].id == b.emitter[k].id && a.emitter[k].frequency_mhz == b.emitter[k].frequency_mhz &&
@@ -38,6 +39,7 @@ ReceiverParams RandomValid(std::mt19937_64& rng) {
     if (pick(0, 1)) p.min_snr_cb = static_cast<int16_t>(static_cast<int64_t>(pick(0, 29999)) - 9999);
     if (pick(0, 1)) p.min_amplitude_q8 = static_cast<uint32_t>(pick(0, 2) ? pick(1, 1u << 20) : pick(1, 0xFFFFFFFFu));
     if (pick(0, 1)) p.detection_pfa_fe15 = pick(0, 1) ? pick(1, impact::kPfaUnitsPerOne) : pick(1, 1000);
+    p.interference_test = pick(0, 1);
     p.adc_bits = static_cast<uint8_t>(pick(2, 16));
     p.psd_x_nm = static_cast<uint32_t>(pick(1, kMaxPsdLengthNm));
     p.psd_y_nm = static_cast<uint32_t>(pick(0, 1) ? p.psd_x_nm : pick(1, kMaxPsdLengthNm));

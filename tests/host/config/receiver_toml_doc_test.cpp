@@ -53,6 +53,7 @@ ReceiverParams Full() {
   p.min_snr_cb = 1250;
   p.min_amplitude_q8 = 640;
   p.detection_pfa_fe15 = 100000000000;  // 1e-4
+  p.interference_test = false;
   p.adc_bits = 12;
   p.emitter[p.num_emitters++] = {1, 50000125, 1};
   return p;

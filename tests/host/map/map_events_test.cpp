@@ -165,7 +165,8 @@ TEST(MapEvents, SiteAndEnd) {
   EXPECT_EQ(SiteEventData(c),
             "{\"emitters\":[{\"id\":\"2\",\"x_mm\":0.0000,\"y_mm\":-1.5000,\"z_mm\":2950.0000},"
             "{\"id\":\"a\\\"b\",\"x_mm\":600.0000,\"y_mm\":600.0000,\"z_mm\":2950.2500}],\"plane_z_mm\":100.0000,"
-            "\"flag_bits\":{\"clipped\":1,\"low_signal\":2,\"overrun\":4,\"invalid\":8,\"off_psd\":16}}");
+            "\"flag_bits\":{\"clipped\":1,\"low_signal\":2,\"overrun\":4,\"invalid\":8,\"off_psd\":16,"
+            "\"not_detected\":32,\"interference\":64}}");
   EXPECT_EQ(EndEventData(12), "{\"last_n\":12}");
   EXPECT_EQ(JsonString("a\\b\n"), "\"a\\\\b\\u000a\"");
 }
