@@ -20,8 +20,10 @@ set(vlp_fw_threshold_cfg "${vlp_fw_three_cfg} estimator=magnitude min_snr_db=29.
 # Faults the receiver must flag: emitter 2's spot off the PSD at y = 1.2 L_y/2,
 # x = 0 (flag 16 off_psd; make_capture's X:Y split each anode pair, and
 # eqs. (1)-(2) give x = (X - Y)/2, y = (X + Y)/2 of them: 1.2:1.2), emitter 4 at 130 kHz configured but dark (flag 32
-# not_detected, from the default detection_pfa); fw_case checks every row of
-# those two is flagged and no row of the others.
-set(vlp_fw_faults "1000000 65536 14 50000:0.30:-0.20 70000:1.2:1.2 90000:0.05:0.60")
+# not_detected, from the default detection_pfa), and a foreign tone 0.8 bins
+# above emitter 3 (90.8 kHz, not configured: flag 64 interference on emitter
+# 3); fw_case checks every row of those three is flagged and no row of the
+# others.
+set(vlp_fw_faults "1000000 65536 14 50000:0.30:-0.20 70000:1.2:1.2 90000:0.05:0.60 90800:-0.6:0.9")
 set(vlp_fw_faults_cfg "${vlp_fw_three_cfg} emitter=4:130000")
-set(vlp_fw_faults_flagged --flagged 2:16 --flagged 4:32)
+set(vlp_fw_faults_flagged --flagged 2:16 --flagged 4:32 --flagged 3:64)

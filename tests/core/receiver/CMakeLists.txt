@@ -8,3 +8,6 @@ add_test(NAME core_flags_doc_check
 
 # Detection at a stated false-alarm rate (white noise through the receiver).
 vlp_add_gtest(core_detection_tests SOURCES detection_test.cpp LIBS vlp_core)
+
+# The interference test: its tables, its false-alarm rate, a second tone.
+vlp_add_gtest(core_interference_tests SOURCES interference_test.cpp LIBS vlp_core vlp_reference)
