@@ -1,7 +1,8 @@
 // What the IQ and Goertzel banks share: windows aligned to absolute time,
 // chunks aligned to the window start (so any split of the stream into
-// blocks gives the same bits), the taper, per-channel statistics, clip
-// counting, overrun skips, and the WindowResult handed to the sink.
+// blocks gives the same bits; a chunk also closes at N/2), the taper,
+// per-channel statistics (raw and taper-weighted), the first half's sums,
+// clip counting, overrun skips, and the WindowResult handed to the sink.
 //
 // A bank derives from ChunkedWindowBank<Bank, kChunkFrames, FrontEnd>
 // (CRTP; FrontEnd as PortableFrontEnd in front_end.h) and
